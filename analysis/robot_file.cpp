@@ -1,0 +1,162 @@
+#include "analysis/robot_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "analysis/input_error.hpp"
+#include "analysis/rotation.hpp"
+
+namespace swivel {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+// Error helper carrying the file name and the YAML position.
+struct Reader {
+  std::string file;
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& problem,
+                         const std::string& allowed = "") const {
+    std::ostringstream os;
+    os << file << ":" << (at.Mark().line >= 0 ? at.Mark().line + 1 : 1) << ": " << key << ": " << problem;
+    if (!allowed.empty()) os << " (allowed: " << allowed << ")";
+    throw InputError(os.str());
+  }
+
+  void only_keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& keys) const {
+    if (!map.IsMap()) fail(map, where, "must be a mapping");
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (!keys.count(k)) {
+        std::string allowed;
+        for (const auto& a : keys) allowed += (allowed.empty() ? "" : ", ") + a;
+        fail(kv.first, where.empty() ? k : where + "." + k, "unknown key", allowed);
+      }
+    }
+  }
+
+  YAML::Node need(const YAML::Node& map, const std::string& where, const std::string& key) const {
+    YAML::Node n = map[key];
+    if (!n) fail(map, where.empty() ? key : where + "." + key, "missing");
+    return n;
+  }
+
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be a number");
+    double v;
+    if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v)) fail(n, key, "must be a finite number, got '" + n.Scalar() + "'");
+    return v;
+  }
+
+  double positive(const YAML::Node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (!(v > 0)) fail(n, key, "must be positive, got " + n.Scalar(), "> 0");
+    return v;
+  }
+
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "must be a string");
+    return n.Scalar();
+  }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsSequence() || n.size() != N) fail(n, key, "must be a list of " + std::to_string(N) + " numbers");
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = number(n[i], key + "[" + std::to_string(i) + "]");
+    return v;
+  }
+};
+
+}  // namespace
+
+std::string asset_dir() {
+#ifdef SWIVEL_ASSET_DIR
+  return SWIVEL_ASSET_DIR;
+#else
+  return "assets";
+#endif
+}
+
+Robot parse_robot(const std::string& yaml_text, const std::string& file) {
+  Reader r{file};
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": (yaml): " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(file + ":1: (file): empty robot file");
+  r.only_keys(root, "", {"name", "lengths_m", "joint_limits_deg", "joint_speed_limits_deg_s", "joint_stiffness", "tool"});
+
+  Robot robot;
+  robot.name = r.text(r.need(root, "", "name"), "name");
+
+  const YAML::Node len = r.need(root, "", "lengths_m");
+  r.only_keys(len, "lengths_m", {"d_bs", "d_se", "d_ew", "d_wf"});
+  robot.d_bs_m = r.positive(r.need(len, "lengths_m", "d_bs"), "lengths_m.d_bs");
+  robot.d_se_m = r.positive(r.need(len, "lengths_m", "d_se"), "lengths_m.d_se");
+  robot.d_ew_m = r.positive(r.need(len, "lengths_m", "d_ew"), "lengths_m.d_ew");
+  robot.d_wf_m = r.positive(r.need(len, "lengths_m", "d_wf"), "lengths_m.d_wf");
+
+  const YAML::Node lim = r.need(root, "", "joint_limits_deg");
+  r.only_keys(lim, "joint_limits_deg", {"lower", "upper"});
+  const YAML::Node lo = r.need(lim, "joint_limits_deg", "lower");
+  const YAML::Node hi = r.need(lim, "joint_limits_deg", "upper");
+  const Joints lower = r.vector<7>(lo, "joint_limits_deg.lower");
+  const Joints upper = r.vector<7>(hi, "joint_limits_deg.upper");
+  for (int i = 0; i < 7; ++i) {
+    const std::string key = "joint_limits_deg.lower[" + std::to_string(i) + "]";
+    if (!(lower[i] < upper[i]))
+      r.fail(lo[i], key, "lower limit " + lo[i].Scalar() + " is not below upper limit " + hi[i].Scalar(), "lower < upper");
+    if (lower[i] < -180.0 || upper[i] > 180.0)
+      r.fail(lo[i], key, "limits must lie within [-180, 180] degrees", "-180 <= lower < upper <= 180");
+  }
+  robot.lower_rad = lower * kDeg;
+  robot.upper_rad = upper * kDeg;
+
+  const YAML::Node spd = r.need(root, "", "joint_speed_limits_deg_s");
+  const Joints speed = r.vector<7>(spd, "joint_speed_limits_deg_s");
+  for (int i = 0; i < 7; ++i) r.positive(spd[i], "joint_speed_limits_deg_s[" + std::to_string(i) + "]");
+  robot.max_speed_rad_s = speed * kDeg;
+
+  const YAML::Node st = r.need(root, "", "joint_stiffness");
+  r.only_keys(st, "joint_stiffness", {"kind", "source", "values_nm_per_rad"});
+  const YAML::Node kind = r.need(st, "joint_stiffness", "kind");
+  robot.stiffness_kind = r.text(kind, "joint_stiffness.kind");
+  if (robot.stiffness_kind != "nominal" && robot.stiffness_kind != "identified")
+    r.fail(kind, "joint_stiffness.kind", "unknown kind '" + robot.stiffness_kind + "'", "nominal, identified");
+  robot.stiffness_source = r.text(r.need(st, "joint_stiffness", "source"), "joint_stiffness.source");
+  const YAML::Node kv = r.need(st, "joint_stiffness", "values_nm_per_rad");
+  robot.joint_stiffness_nm_per_rad = r.vector<7>(kv, "joint_stiffness.values_nm_per_rad");
+  for (int i = 0; i < 7; ++i) r.positive(kv[i], "joint_stiffness.values_nm_per_rad[" + std::to_string(i) + "]");
+
+  if (const YAML::Node tool = root["tool"]) {
+    r.only_keys(tool, "tool", {"position_m", "rpy_deg"});
+    const Vec3 p = r.vector<3>(r.need(tool, "tool", "position_m"), "tool.position_m");
+    const Vec3 rpy = r.vector<3>(r.need(tool, "tool", "rpy_deg"), "tool.rpy_deg");
+    robot.tool = Pose{rotation_from_rpy(rpy * kDeg), p};
+    robot.has_tool = true;
+  }
+  return robot;
+}
+
+Robot load_robot(const std::string& spec) {
+  std::string path = spec;
+  if (spec == "iiwa7" || spec == "iiwa14") path = asset_dir() + "/robots/" + spec + ".yaml";
+  std::ifstream in(path);
+  if (!in) {
+    if (spec.find('/') == std::string::npos && spec.find(".yaml") == std::string::npos)
+      throw InputError("--robot: unknown robot '" + spec + "' (allowed: iiwa7, iiwa14, PATH.yaml)");
+    throw InputError(path + ":0: (file): cannot open robot file");
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_robot(ss.str(), path);
+}
+
+}  // namespace swivel

@@ -1,0 +1,116 @@
+#include "app/cli_common.hpp"
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "analysis/input_error.hpp"
+#include "analysis/rotation.hpp"
+
+namespace swivel::cli {
+
+void CommonArgs::add_to(CLI::App& cmd, bool with_psi_ref) {
+  cmd.add_option("--robot", robot, "iiwa7, iiwa14 or a robot file PATH.yaml")->capture_default_str();
+  cmd.add_flag("--deg", deg, "angles in and out in degrees (default: radians)");
+  cmd.add_flag("--json", json, "print one JSON object instead of a table");
+  if (with_psi_ref)
+    cmd.add_option("--psi-ref", psi_ref, "where psi = 0 lies: shimizu (seed 000 §2.2) or seed001 (seed 001 §2.3.3)")
+        ->capture_default_str();
+}
+
+double CommonArgs::angle_in(double v) const { return deg ? v * kPi / 180.0 : v; }
+double CommonArgs::angle_out(double v) const { return deg ? v * 180.0 / kPi : v; }
+
+PsiReference CommonArgs::reference() const {
+  if (psi_ref == "shimizu") return PsiReference::Shimizu;
+  if (psi_ref == "seed001") return PsiReference::Seed001;
+  throw InputError("--psi-ref: unknown reference '" + psi_ref + "' (allowed: shimizu, seed001)");
+}
+
+std::vector<double> parse_list(const std::string& option, const std::string& text, size_t count,
+                               const std::string& allowed) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const char* begin = item.c_str();
+    char* end = nullptr;
+    const double v = std::strtod(begin, &end);
+    while (end && *end == ' ') ++end;
+    if (item.empty() || end == begin || *end != '\0')
+      throw InputError(option + ": '" + item + "' is not a number (allowed: " + allowed + ")");
+    if (!std::isfinite(v)) throw InputError(option + ": '" + item + "' is not finite (allowed: " + allowed + ")");
+    out.push_back(v);
+  }
+  if (!text.empty() && text.back() == ',') out.push_back(NAN);  // trailing comma: count mismatch below
+  if (out.size() != count)
+    throw InputError(option + ": expected " + std::to_string(count) + " comma-separated numbers, got " +
+                     std::to_string(out.size()) + " (allowed: " + allowed + ")");
+  return out;
+}
+
+Joints parse_joints(const std::string& option, const std::string& text, const CommonArgs& common) {
+  const auto v = parse_list(option, text, 7, std::string("Q1,...,Q7 in ") + common.unit());
+  Joints q;
+  for (int i = 0; i < 7; ++i) q[i] = common.angle_in(v[i]);
+  return q;
+}
+
+void PoseArgs::add_to(CLI::App& cmd) {
+  cmd.add_option("--position", position, "flange position X,Y,Z in m")->required();
+  auto* rot = cmd.add_option("--rotation", rotation, "flange rotation R11,R12,...,R33 (row-major)");
+  auto* rpy_opt = cmd.add_option("--rpy", rpy, "fixed-axis roll,pitch,yaw: R = Rz(yaw) Ry(pitch) Rx(roll)");
+  rot->excludes(rpy_opt);
+}
+
+Pose PoseArgs::pose(const CommonArgs& common) const {
+  Pose pose;
+  const auto p = parse_list("--position", position, 3, "X,Y,Z in m");
+  pose.p = Vec3(p[0], p[1], p[2]);
+  if (!rotation.empty()) {
+    const auto r = parse_list("--rotation", rotation, 9, "R11,R12,R13,R21,...,R33, a rotation matrix");
+    Mat3 R;
+    R << r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8];
+    if (!is_rotation(R, 1e-6))
+      throw InputError("--rotation: not a rotation matrix (allowed: R^T R = I and det R = +1 to 1e-6)");
+    // Project onto SO(3) so that rounded input stays exactly consistent.
+    Eigen::JacobiSVD<Mat3> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    pose.R = svd.matrixU() * svd.matrixV().transpose();
+  } else if (!rpy.empty()) {
+    const auto a = parse_list("--rpy", rpy, 3, std::string("ROLL,PITCH,YAW in ") + common.unit());
+    pose.R = rotation_from_rpy(Vec3(common.angle_in(a[0]), common.angle_in(a[1]), common.angle_in(a[2])));
+  } else {
+    throw InputError("--rotation: missing (allowed: --rotation R11,...,R33 or --rpy R,P,Y)");
+  }
+  return pose;
+}
+
+std::vector<int> parse_gc(const std::string& text) {
+  if (text == "all") return {0, 1, 2, 3, 4, 5, 6, 7};
+  if (text.size() == 1 && text[0] >= '0' && text[0] <= '7') return {text[0] - '0'};
+  throw InputError("--gc: '" + text + "' is not a configuration (allowed: 0..7 or all)");
+}
+
+double finite(double v, const char* what) {
+  if (!std::isfinite(v)) throw std::runtime_error(std::string("internal error: non-finite ") + what);
+  return v;
+}
+
+nlohmann::json to_json(const Vec3& v) {
+  return nlohmann::json::array({finite(v.x(), "vector"), finite(v.y(), "vector"), finite(v.z(), "vector")});
+}
+
+nlohmann::json to_json(const Mat3& R) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back(to_json(Vec3(R.row(i).transpose())));
+  return rows;
+}
+
+nlohmann::json to_json(const Joints& q, const CommonArgs& common) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < 7; ++i) a.push_back(finite(common.angle_out(q[i]), "joint angle"));
+  return a;
+}
+
+}  // namespace swivel::cli

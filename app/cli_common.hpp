@@ -1,0 +1,49 @@
+// What every swivel subcommand shares: number-list options, the robot and
+// pose arguments, angle units, and printing numbers that are never NaN.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/ik.hpp"
+#include "analysis/robot.hpp"
+
+namespace swivel::cli {
+
+// Options common to every command.
+struct CommonArgs {
+  std::string robot = "iiwa7";
+  bool deg = false;
+  bool json = false;
+  std::string psi_ref = "shimizu";
+  void add_to(CLI::App& cmd, bool with_psi_ref);
+  double angle_in(double v) const;   // user unit → rad
+  double angle_out(double v) const;  // rad → user unit
+  const char* unit() const { return deg ? "deg" : "rad"; }
+  PsiReference reference() const;
+};
+
+// "A,B,C" → numbers; throws InputError "--OPTION: problem (allowed: ...)".
+std::vector<double> parse_list(const std::string& option, const std::string& text, size_t count,
+                               const std::string& allowed);
+Joints parse_joints(const std::string& option, const std::string& text, const CommonArgs& common);
+
+// --position X,Y,Z (--rotation R11,…,R33 | --rpy R,P,Y)
+struct PoseArgs {
+  std::string position, rotation, rpy;
+  void add_to(CLI::App& cmd);
+  Pose pose(const CommonArgs& common) const;
+};
+
+// --gc N|all → the list of configurations.
+std::vector<int> parse_gc(const std::string& text);
+
+// JSON helpers; every number is checked finite (InputError otherwise).
+nlohmann::json to_json(const Vec3& v);
+nlohmann::json to_json(const Mat3& R);
+nlohmann::json to_json(const Joints& q, const CommonArgs& common);
+double finite(double v, const char* what);
+
+}  // namespace swivel::cli

@@ -1,0 +1,14 @@
+// Each subcommand registers its options and the action to run after parsing.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace swivel::cli {
+
+using Action = std::function<int()>;
+
+void add_fk_command(CLI::App& app, Action& action);
+void add_ik_command(CLI::App& app, Action& action);
+
+}  // namespace swivel::cli

@@ -1,0 +1,40 @@
+// swivel: analysis of the swivel-angle redundancy of 7-DOF SRS arms.
+// Thin by design: parse, call the libraries, print.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "analysis/input_error.hpp"
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"swivel " SWIVEL_VERSION
+               ": exact swivel-angle analysis of the KUKA LBR iiwa (analytic IK, feasible psi arcs,\n"
+               "stiffness, manipulability) with renders and reports.\n"};
+  app.set_version_flag("--version", SWIVEL_VERSION);
+  app.require_subcommand(1);
+  swivel::cli::Action action;
+  swivel::cli::add_fk_command(app, action);
+  swivel::cli::add_ik_command(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "swivel: " << e.what() << " (see swivel --help)\n";
+    return 2;
+  }
+  try {
+    return action();
+  } catch (const swivel::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "swivel: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+find_package(tinyxml2 QUIET)
+
+add_library(swivel_test_support STATIC urdf_chain.cpp)
+target_link_libraries(swivel_test_support PUBLIC swivel_analysis tinyxml2)
+target_compile_definitions(swivel_test_support PUBLIC SWIVEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SWIVEL_BINARY="$<TARGET_FILE:swivel>")
+
+add_executable(swivel_tests
+  test_kinematics.cpp
+  test_ik.cpp
+  test_configuration.cpp
+  test_robot_file.cpp
+  test_cli.cpp
+)
+target_link_libraries(swivel_tests PRIVATE swivel_test_support GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(swivel_tests swivel)
+include(GoogleTest)
+gtest_discover_tests(swivel_tests DISCOVERY_TIMEOUT 60)
+
+if(SWIVEL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

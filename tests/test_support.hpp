@@ -1,0 +1,32 @@
+// Shared helpers of the test suites.
+#pragma once
+
+#include <random>
+
+#include "analysis/robot.hpp"
+#include "analysis/robot_file.hpp"
+
+namespace swivel::test {
+
+inline Joints random_q_within(const Robot& r, std::mt19937_64& rng, double margin = 0.0) {
+  Joints q;
+  for (int i = 0; i < 7; ++i) {
+    std::uniform_real_distribution<double> d(r.lower_rad[i] + margin, r.upper_rad[i] - margin);
+    q[i] = d(rng);
+  }
+  return q;
+}
+
+inline double angle_diff(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * 3.14159265358979323846)); }
+
+inline double joints_diff(const Joints& a, const Joints& b) {
+  double m = 0;
+  for (int i = 0; i < 7; ++i) m = std::max(m, angle_diff(a[i], b[i]));
+  return m;
+}
+
+inline double pose_diff(const Pose& a, const Pose& b) {
+  return std::max((a.p - b.p).cwiseAbs().maxCoeff(), (a.R - b.R).cwiseAbs().maxCoeff());
+}
+
+}  // namespace swivel::test
