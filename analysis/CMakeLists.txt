@@ -5,6 +5,7 @@ add_library(swivel_analysis
   kinematics.cpp
   ik.cpp
   configuration.cpp
+  intervals.cpp
 )
 target_include_directories(swivel_analysis PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swivel_analysis PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

@@ -26,7 +26,7 @@ void add_ik_command(CLI::App& app, Action& action) {
   auto a = std::make_shared<Args>();
   a->common.add_to(*cmd, true);
   a->pose.add_to(*cmd);
-  cmd->add_option("--psi", a->psi, "swivel angle")->required();
+  cmd->add_option("--psi", a->psi, "swivel angle psi (rad, or deg with --deg)")->required();
   cmd->add_option("--gc", a->gc, "configuration 0..7 (gc = b2 + 2 b4 + 4 b6, b_k = 1 when q_k < 0) or all")
       ->capture_default_str();
   cmd->add_option("--frame", a->frame, "the pose given is that of the flange or of the robot file's tool (tcp)")

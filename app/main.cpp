@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 #include "analysis/input_error.hpp"
 #include "app/commands.hpp"
@@ -16,6 +17,18 @@ int main(int argc, char** argv) {
   swivel::cli::Action action;
   swivel::cli::add_fk_command(app, action);
   swivel::cli::add_ik_command(app, action);
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      std::cerr << "swivel: unknown command '" << argv[1] << "' (allowed: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

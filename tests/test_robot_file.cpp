@@ -1,0 +1,132 @@
+// Robot files: the shipped ones, and every kind of error with its line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "analysis/input_error.hpp"
+#include "analysis/robot_file.hpp"
+#include "tests/cli_run.hpp"
+
+using namespace swivel;
+
+namespace {
+
+const char* kGood = R"(name: test
+lengths_m:
+  d_bs: 0.34
+  d_se: 0.4
+  d_ew: 0.4
+  d_wf: 0.126
+joint_limits_deg:
+  lower: [-170, -120, -170, -120, -170, -120, -175]
+  upper: [170, 120, 170, 120, 170, 120, 175]
+joint_speed_limits_deg_s: [98, 98, 100, 130, 140, 180, 180]
+joint_stiffness:
+  kind: nominal
+  source: test
+  values_nm_per_rad: [1, 2, 3, 4, 5, 6, 7]
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_robot(text, "r.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(RobotFile, ShippedIiwa7) {
+  const Robot r = load_robot("iiwa7");
+  EXPECT_EQ(r.name, "iiwa7");
+  EXPECT_DOUBLE_EQ(r.d_bs_m, 0.340);
+  EXPECT_DOUBLE_EQ(r.d_se_m, 0.400);
+  EXPECT_DOUBLE_EQ(r.d_ew_m, 0.400);
+  EXPECT_DOUBLE_EQ(r.d_wf_m, 0.126);
+  EXPECT_NEAR(r.upper_rad[0], 170.0 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(r.lower_rad[6], -175.0 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(r.max_speed_rad_s[3], 130.0 * M_PI / 180, 1e-15);
+  EXPECT_EQ(r.stiffness_kind, "nominal");
+  EXPECT_FALSE(r.stiffness_source.empty());
+  EXPECT_FALSE(r.has_tool);
+}
+
+TEST(RobotFile, ShippedIiwa14) {
+  const Robot r = load_robot("iiwa14");
+  EXPECT_DOUBLE_EQ(r.d_bs_m, 0.360);
+  EXPECT_DOUBLE_EQ(r.d_se_m, 0.420);
+  EXPECT_NEAR(r.max_speed_rad_s[0], 85.0 * M_PI / 180, 1e-15);
+}
+
+TEST(RobotFile, ToolIsOptional) {
+  const Robot r = parse_robot(std::string(kGood) + "tool:\n  position_m: [0, 0, 0.05]\n  rpy_deg: [0, 0, 90]\n", "r.yaml");
+  EXPECT_TRUE(r.has_tool);
+  EXPECT_NEAR(r.tool.p.z(), 0.05, 1e-15);
+  EXPECT_NEAR(r.tool.R(1, 0), 1.0, 1e-15);
+}
+
+struct ErrorCase {
+  const char* from;
+  const char* to;
+  const char* expect;  // regex on the message
+};
+
+class RobotFileErrors : public ::testing::TestWithParam<ErrorCase> {};
+
+TEST_P(RobotFileErrors, OneLineWithFileLineKey) {
+  const std::string msg = error_of(replace(kGood, GetParam().from, GetParam().to));
+  EXPECT_TRUE(std::regex_search(msg, std::regex(GetParam().expect))) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RobotFileErrors,
+    ::testing::Values(
+        ErrorCase{"name: test\n", "", R"(^r\.yaml:1: name: missing$)"},
+        ErrorCase{"  d_se: 0.4\n", "", R"(^r\.yaml:3: lengths_m\.d_se: missing$)"},
+        ErrorCase{"  d_ew: 0.4", "  d_ew: 0", R"(^r\.yaml:5: lengths_m\.d_ew: must be positive, got 0 \(allowed: > 0\)$)"},
+        ErrorCase{"  d_ew: 0.4", "  d_ew: -0.4", R"(^r\.yaml:5: lengths_m\.d_ew: must be positive)"},
+        ErrorCase{"  d_bs: 0.34", "  d_bs: abc", R"(^r\.yaml:3: lengths_m\.d_bs: must be a finite number, got 'abc'$)"},
+        ErrorCase{"  d_bs: 0.34", "  d_bs: [1, 2]", R"(^r\.yaml:3: lengths_m\.d_bs: must be a number$)"},
+        ErrorCase{"  d_bs: 0.34", "  d_bs: .nan", R"(lengths_m\.d_bs: must be a finite number)"},
+        ErrorCase{"  d_wf: 0.126\n", "  d_wf: 0.126\n  d_xx: 1\n",
+                  R"(^r\.yaml:7: lengths_m\.d_xx: unknown key \(allowed: d_bs, d_ew, d_se, d_wf\)$)"},
+        ErrorCase{"name: test\n", "name: test\ncolour: red\n", R"(^r\.yaml:2: colour: unknown key \(allowed: .*\))"},
+        ErrorCase{"upper: [170,", "upper: [-170,",
+                  R"(^r\.yaml:8: joint_limits_deg\.lower\[0\]: lower limit -170 is not below upper limit -170 \(allowed: lower < upper\)$)"},
+        ErrorCase{"upper: [170, 120, 170, 120, 170, 120, 175]", "upper: [170, 120, 170, 120, 170, 120]",
+                  R"(^r\.yaml:9: joint_limits_deg\.upper: must be a list of 7 numbers$)"},
+        ErrorCase{"upper: [170, 120, 170, 120, 170, 120, 175]", "upper: [170, 120, 170, 120, 170, 120, 275]",
+                  R"(joint_limits_deg\.lower\[6\]: limits must lie within \[-180, 180\] degrees)"},
+        ErrorCase{"[98, 98,", "[98, 0,", R"(^r\.yaml:10: joint_speed_limits_deg_s\[1\]: must be positive)"},
+        ErrorCase{"kind: nominal", "kind: guessed",
+                  R"(^r\.yaml:12: joint_stiffness\.kind: unknown kind 'guessed' \(allowed: nominal, identified\)$)"},
+        ErrorCase{"[1, 2, 3, 4, 5, 6, 7]", "[1, 2, 3, -4, 5, 6, 7]",
+                  R"(^r\.yaml:14: joint_stiffness\.values_nm_per_rad\[3\]: must be positive)"},
+        ErrorCase{"  source: test\n", "", R"(^r\.yaml:12: joint_stiffness\.source: missing$)"},
+        ErrorCase{"lengths_m:\n", "lengths_m: [\n", R"(^r\.yaml:\d+: \(yaml\): )"}));
+
+TEST(RobotFile, ToolErrors) {
+  const std::string msg = error_of(std::string(kGood) + "tool:\n  position_m: [0, 0]\n  rpy_deg: [0, 0, 0]\n");
+  EXPECT_EQ(msg, "r.yaml:16: tool.position_m: must be a list of 3 numbers");
+}
+
+TEST(RobotFile, EmptyFile) { EXPECT_EQ(error_of(""), "r.yaml:1: (file): empty robot file"); }
+
+TEST(RobotFile, CliReportsFileErrorsWithExitTwo) {
+  const std::string path = "/tmp/swivel_bad_robot.yaml";
+  std::ofstream(path) << replace(kGood, "  d_ew: 0.4", "  d_ew: -1");
+  const auto r = test::run_swivel("fk --q 0,0,0,0,0,0,0 --robot " + path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, path + ":5: lengths_m.d_ew: must be positive, got -1 (allowed: > 0)\n");
+  std::remove(path.c_str());
+}
