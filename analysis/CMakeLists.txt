@@ -6,6 +6,8 @@ add_library(swivel_analysis
   ik.cpp
   configuration.cpp
   intervals.cpp
+  arcs.cpp
+  sweep.cpp
 )
 target_include_directories(swivel_analysis PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(swivel_analysis PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

@@ -10,5 +10,6 @@ using Action = std::function<int()>;
 
 void add_fk_command(CLI::App& app, Action& action);
 void add_ik_command(CLI::App& app, Action& action);
+void add_arcs_command(CLI::App& app, Action& action);
 
 }  // namespace swivel::cli

@@ -10,6 +10,7 @@ add_executable(swivel_tests
   test_kinematics.cpp
   test_ik.cpp
   test_configuration.cpp
+  test_arcs.cpp
   test_robot_file.cpp
   test_cli.cpp
 )
