@@ -59,47 +59,35 @@ double joint_value(const JointForm& f, int sigma, double psi) {
   return std::atan2(sigma * f.u.at(s, c), sigma * f.v.at(s, c));
 }
 
-// Roots of g(ψ) = A sinψ + B cosψ + C with the sign of g' there:
-// A sinψ + B cosψ = R sin(ψ + φ), φ = atan2(B, A), so ψ = asin(−C/R) − φ
-// (g' = +R√(1−k²)) and ψ = π − asin(−C/R) − φ (g' = −R√(1−k²)). A double root
-// (|C| = R, the curve touches the level) changes nothing and is dropped;
-// A = B = 0 has no isolated roots.
-struct Root {
-  double psi;
-  int slope;  // sign of g'(ψ)
+// Roots of g(ψ) = A sinψ + B cosψ + C, with sinψ, cosψ there and the sign of
+// g'. A sinψ + B cosψ = R sin(ψ + φ), cos φ = A/R, sin φ = B/R, so with
+// α = asin(−C/R): ψ₁ = α − φ (g' = +R cos α) and ψ₂ = π − α − φ (g' < 0);
+// their sines and cosines follow from the angle sums without more trig. A
+// double root (|C| = R: the curve touches the level) changes nothing and is
+// dropped; A = B = 0 has no isolated roots.
+struct Roots {
+  int n = 0;
+  double psi[2], s[2], c[2];
+  int slope[2];
 };
 
-void sinusoid_roots(const Sinusoid& g, std::vector<Root>& out) {
+Roots roots_of(const Sinusoid& g) {
+  Roots r;
   const double R = std::hypot(g.a, g.b);
-  if (!(R > 1e-15)) return;
+  if (!(R > 1e-15)) return r;
   const double k = -g.c / R;
-  if (!(std::abs(k) < 1.0)) return;
-  const double phi = std::atan2(g.b, g.a), as = std::asin(k);
-  out.push_back({wrap_angle(as - phi), +1});
-  out.push_back({wrap_angle(kPi - as - phi), -1});
-}
-
-// Where the joint (sign σ) passes through the angle θ, with the sign of
-// dq/dψ there (Shimizu ψ).
-//  - Tangent type: q − θ ≈ g/h near a crossing, g = u cosθ − v sinθ and
-//    h = u sinθ + v cosθ; the branch (σu, σv) passes θ where g = 0 and
-//    σh > 0 (σh < 0 is θ + π), and q rises with σ·g'.
-//  - Cosine type: q = σ acos(w) passes θ where w = cos θ, if σθ ∈ [0, π];
-//    dq/dψ = −σ w'/√(1 − w²).
-void crossings(const JointForm& f, int sigma, double th, std::vector<Root>& out) {
-  std::vector<Root> roots;
-  if (f.cosine) {
-    if (sigma * th < 0 || sigma * th > kPi) return;
-    sinusoid_roots(f.u - Sinusoid{0, 0, std::cos(th)}, roots);
-    for (const Root& r : roots) out.push_back({r.psi, -sigma * r.slope});
-    return;
-  }
-  const double ct = std::cos(th), st = std::sin(th);
-  sinusoid_roots(f.u * ct - f.v * st, roots);
-  for (const Root& r : roots) {
-    const double s = std::sin(r.psi), c = std::cos(r.psi);
-    if (sigma * (f.u.at(s, c) * st + f.v.at(s, c) * ct) > 0) out.push_back({r.psi, sigma * r.slope});
-  }
+  if (!(std::abs(k) < 1.0)) return r;
+  const double m = std::sqrt((1.0 - k) * (1.0 + k));  // cos α
+  const double cf = g.a / R, sf = g.b / R;
+  r.s[0] = k * cf - m * sf;
+  r.c[0] = m * cf + k * sf;
+  r.s[1] = k * cf + m * sf;
+  r.c[1] = k * sf - m * cf;
+  r.slope[0] = +1;
+  r.slope[1] = -1;
+  for (int i = 0; i < 2; ++i) r.psi[i] = std::atan2(r.s[i], r.c[i]);
+  r.n = 2;
+  return r;
 }
 
 // An event on the circle: at ψ the set is entered (+1) or left (−1).
@@ -108,92 +96,217 @@ struct Event {
   int enter;
 };
 
-// Rising through the upper limit leaves the set, rising through the lower
-// one enters it.
-void limit_events(const JointForm& f, int sigma, double lo, double hi, std::vector<Event>& ev) {
-  std::vector<Root> r;
-  crossings(f, sigma, lo, r);
-  for (const Root& x : r) ev.push_back({x.psi, x.slope});
-  r.clear();
-  crossings(f, sigma, hi, r);
-  for (const Root& x : r) ev.push_back({x.psi, -x.slope});
-}
+// At most two limits × two roots per branch.
+struct Events {
+  int n = 0;
+  Event e[4];
+  void add(double psi, int enter) { e[n++] = {psi, enter}; }
+};
 
-// ψ where u = v = 0: the tangent-type joint is undefined and jumps.
-void jump_points(const JointForm& f, std::vector<double>& out) {
-  if (f.cosine || f.constant) return;
-  std::vector<Root> roots;
-  sinusoid_roots(f.u, roots);
-  for (const Root& r : roots) {
-    const double v = f.v.at(std::sin(r.psi), std::cos(r.psi));
-    if (std::abs(v) < 1e-12) out.push_back(r.psi);
-  }
-}
-
-IntervalSet joint_set(const JointForm& f, int sigma, double lo, double hi, double offset) {
-  if (f.constant) return (f.q4 >= lo && f.q4 <= hi) ? full_circle() : IntervalSet{};
-  std::vector<Event> ev;
-  limit_events(f, sigma, lo, hi, ev);
-  std::vector<double> jumps;
-  jump_points(f, jumps);
-  auto feasible_at = [&](double psi_sh) {
-    const double q = joint_value(f, sigma, psi_sh);
-    return q >= lo && q <= hi;
-  };
-  if (ev.empty() && jumps.empty()) return feasible_at(0.0) ? full_circle() : IntervalSet{};
-  if (!jumps.empty()) {
-    // Rare (a pose exactly singular at some ψ): classify each piece between
-    // consecutive events and jumps by the joint's value at its middle.
-    std::vector<double> cuts;
-    for (const Event& e : ev) cuts.push_back(e.psi);
-    cuts.insert(cuts.end(), jumps.begin(), jumps.end());
-    std::sort(cuts.begin(), cuts.end());
-    IntervalSet out;
-    for (size_t i = 0; i < cuts.size(); ++i) {
-      const double a = cuts[i], len = (i + 1 < cuts.size() ? cuts[i + 1] : cuts[0] + 2 * kPi) - a;
-      if (len > 0 && feasible_at(a + len / 2)) {
-        const IntervalSet piece = arc(a + offset, len);
-        out.insert(out.end(), piece.begin(), piece.end());
+// Limit events of one joint for both branches σ = +1 (ev[0]) and σ = −1
+// (ev[1]), in Shimizu ψ. Both branches share the roots:
+//  - Tangent type: q − θ ≈ g/h near a crossing of θ, g = u cosθ − v sinθ,
+//    h = u sinθ + v cosθ. The branch (σu, σv) passes θ where g = 0 and σh > 0
+//    (the other branch passes θ + π there), rising with σ·g'.
+//  - Cosine type: q = σ acos(w) passes θ where w = cos θ if σθ ∈ [0, π],
+//    with dq/dψ = −σ w'/√(1 − w²).
+// Rising through the upper limit leaves the set, through the lower enters.
+// `jump` is set where u = v = 0: the joint is undefined and jumps there.
+void joint_events(const JointForm& f, double lo, double hi, Events ev[2], bool& jump) {
+  for (int which = 0; which < 2; ++which) {
+    const double th = which == 0 ? lo : hi;
+    const int at_upper = which == 1 ? -1 : 1;
+    if (std::abs(th) > kPi) continue;  // no angle there (used to ask for one level only)
+    if (f.cosine) {
+      const Roots r = roots_of(f.u - Sinusoid{0, 0, std::cos(th)});
+      for (int sigma : {1, -1}) {
+        if (sigma * th < 0) continue;
+        for (int i = 0; i < r.n; ++i) ev[sigma > 0 ? 0 : 1].add(r.psi[i], at_upper * (-sigma * r.slope[i]));
       }
+      continue;
     }
-    return normalized(out);
+    const double ct = std::cos(th), st = std::sin(th);
+    const Roots r = roots_of(f.u * ct - f.v * st);
+    for (int i = 0; i < r.n; ++i) {
+      const double h = f.u.at(r.s[i], r.c[i]) * st + f.v.at(r.s[i], r.c[i]) * ct;
+      if (h == 0) continue;  // u = v = 0: a jump, found below
+      const int sigma = h > 0 ? 1 : -1;
+      ev[sigma > 0 ? 0 : 1].add(r.psi[i], at_upper * sigma * r.slope[i]);
+    }
   }
-  std::sort(ev.begin(), ev.end(), [](const Event& x, const Event& y) { return x.psi < y.psi; });
-  // Each stretch between consecutive events has the state the first one
-  // set; the events alternate for consistent data.
+  if (!f.cosine) {
+    const Roots r = roots_of(f.u);
+    for (int i = 0; i < r.n; ++i) jump = jump || std::abs(f.v.at(r.s[i], r.c[i])) < 1e-12;
+  }
+}
+
+void append_arc(IntervalSet& out, double from, double len) {
+  const double a = wrap_angle(from), b = a + len;
+  if (b <= kPi) {
+    out.push_back({a, b});
+  } else {
+    out.push_back({-kPi, b - 2 * kPi});
+    out.push_back({a, kPi});
+  }
+}
+
+// The set from its events: each stretch between consecutive events has the
+// state the first of them sets.
+IntervalSet from_events(Events ev, double offset) {
+  for (int i = 1; i < ev.n; ++i)  // insertion sort of at most four
+    for (int j = i; j > 0 && ev.e[j].psi < ev.e[j - 1].psi; --j) std::swap(ev.e[j], ev.e[j - 1]);
   IntervalSet out;
-  for (size_t i = 0; i < ev.size(); ++i) {
-    if (ev[i].enter <= 0) continue;
-    const size_t j = (i + 1) % ev.size();
-    double len = ev[j].psi - ev[i].psi;
+  out.reserve(ev.n + 1);
+  for (int i = 0; i < ev.n; ++i) {
+    if (ev.e[i].enter <= 0) continue;
+    const int j = (i + 1) % ev.n;
+    double len = ev.e[j].psi - ev.e[i].psi;
     if (j <= i) len += 2 * kPi;
-    const IntervalSet piece = arc(ev[i].psi + offset, len);
-    out.insert(out.end(), piece.begin(), piece.end());
+    append_arc(out, ev.e[i].psi + offset, len);
   }
-  return normalized(out);
+  return normalized(std::move(out));
+}
+
+// The slow, sure path for a joint with a jump (a pose exactly singular at
+// some ψ): cut at every event and jump, classify each piece by the joint's
+// value at its middle.
+IntervalSet classify_pieces(const JointForm& f, int sigma, double lo, double hi, double offset) {
+  Events ev[2];
+  bool jump = false;
+  joint_events(f, lo, hi, ev, jump);
+  std::vector<double> cuts;
+  for (int i = 0; i < ev[sigma > 0 ? 0 : 1].n; ++i) cuts.push_back(ev[sigma > 0 ? 0 : 1].e[i].psi);
+  const Roots r = roots_of(f.u);
+  for (int i = 0; i < r.n; ++i) cuts.push_back(r.psi[i]);
+  std::sort(cuts.begin(), cuts.end());
+  IntervalSet out;
+  for (size_t i = 0; i < cuts.size(); ++i) {
+    const double a = cuts[i], len = (i + 1 < cuts.size() ? cuts[i + 1] : cuts[0] + 2 * kPi) - a;
+    const double q = joint_value(f, sigma, a + len / 2);
+    if (len > 0 && q >= lo && q <= hi) append_arc(out, a + offset, len);
+  }
+  return normalized(std::move(out));
+}
+
+// Both branches' sets of one joint of one elbow sign.
+void joint_sets(const JointForm& f, double lo, double hi, double offset, IntervalSet out[2]) {
+  if (f.constant) {
+    out[0] = out[1] = (f.q4 >= lo && f.q4 <= hi) ? full_circle() : IntervalSet{};
+    return;
+  }
+  Events ev[2];
+  bool jump = false;
+  joint_events(f, lo, hi, ev, jump);
+  for (int k = 0; k < 2; ++k) {
+    const int sigma = k == 0 ? 1 : -1;
+    if (jump) {
+      out[k] = classify_pieces(f, sigma, lo, hi, offset);
+    } else if (ev[k].n == 0) {
+      const double q = joint_value(f, sigma, 0.0);
+      out[k] = (q >= lo && q <= hi) ? full_circle() : IntervalSet{};
+    } else {
+      out[k] = from_events(ev[k], offset);
+    }
+  }
+}
+
+// Per elbow sign: every joint for both of its branch signs.
+struct ElbowSets {
+  IntervalSet joint[7][2];  // [joint][0: σ = +1, 1: σ = −1]
+};
+
+ElbowSets elbow_sets(const Robot& robot, const SwivelForms::Elbow& el) {
+  ElbowSets e;
+  for (int j = 0; j < 7; ++j) joint_sets(joint_form(el, j), robot.lower_rad[j], robot.upper_rad[j], el.psi_offset, e.joint[j]);
+  return e;
+}
+
+// Intersections of a few joint sets without heap traffic: each joint set
+// has at most 4 intervals, so the intersection of all seven has at most
+// 7·4 − 6 = 22 (the count of a ∩ b is below |a| + |b|).
+struct SmallSet {
+  struct Span {
+    double lo, hi;
+  };
+  int n;
+  Span v[32];  // left uninitialised: only [0, n) is read
+};
+
+void intersect_small(const SmallSet& a, const IntervalSet& b, SmallSet& out) {
+  out.n = 0;
+  int i = 0;
+  size_t j = 0;
+  while (i < a.n && j < b.size()) {
+    const double lo = std::max(a.v[i].lo, b[j].lo), hi = std::min(a.v[i].hi, b[j].hi);
+    if (lo <= hi && out.n < 32) out.v[out.n++] = {lo, hi};
+    (a.v[i].hi < b[j].hi) ? ++i : ++j;
+  }
+}
+
+// The intersection of the sets of joints first..last for branch signs
+// σ_arm (joints 1–3) and σ_wrist (joints 5–7).
+void intersect_joints(const ElbowSets& e, int gc, int first, int last, SmallSet& out) {
+  SmallSet tmp;
+  out.n = 1;
+  out.v[0] = {-kPi, kPi};
+  for (int j = first; j <= last; ++j) {
+    intersect_small(out, e.joint[j][sign_for(gc, j) > 0 ? 0 : 1], tmp);
+    out.n = tmp.n;
+    std::copy(tmp.v, tmp.v + tmp.n, out.v);
+  }
+}
+
+IntervalSet to_set(const SmallSet& s) {
+  IntervalSet out(s.n);
+  for (int i = 0; i < s.n; ++i) out[i] = {s.v[i].lo, s.v[i].hi};
+  return out;
+}
+
+// The eight configurations of an elbow sign share the per-joint sets; the
+// arm group depends on the arm sign only and the wrist group on the wrist
+// sign only, so each is intersected once for its two configurations.
+void assemble_elbow(const ElbowSets& e, int k, std::array<ConfigurationArcs, 8>& gcs) {
+  SmallSet arm[2], wrist[2], all;
+  for (int s = 0; s < 2; ++s) {
+    intersect_joints(e, s /* gc bit 1: arm sign */, 0, 3, arm[s]);
+    intersect_joints(e, s << 2 /* gc bit 4: wrist sign */, 4, 6, wrist[s]);
+  }
+  for (int gc : {0, 1, 4, 5}) {
+    ConfigurationArcs& out = gcs[gc | (k << 1)];
+    for (int j = 0; j < 7; ++j) out.joint[j] = e.joint[j][sign_for(gc, j) > 0 ? 0 : 1];
+    const SmallSet& a = arm[gc & 1];
+    const SmallSet& w = wrist[(gc >> 2) & 1];
+    out.arm = to_set(a);
+    out.wrist = to_set(w);
+    // all = arm ∩ wrist
+    all.n = 0;
+    int i = 0, j = 0;
+    while (i < a.n && j < w.n) {
+      const double lo = std::max(a.v[i].lo, w.v[j].lo), hi = std::min(a.v[i].hi, w.v[j].hi);
+      if (lo <= hi && all.n < 32) all.v[all.n++] = {lo, hi};
+      (a.v[i].hi < w.v[j].hi) ? ++i : ++j;
+    }
+    out.all = to_set(all);
+  }
 }
 
 }  // namespace
 
 ConfigurationArcs configuration_arcs(const Robot& robot, const SwivelForms& forms, int gc) {
-  ConfigurationArcs out;
-  const auto& el = forms.for_gc(gc);
-  for (int j = 0; j < 7; ++j)
-    out.joint[j] = joint_set(joint_form(el, j), sign_for(gc, j), robot.lower_rad[j], robot.upper_rad[j], el.psi_offset);
-  out.arm = intersect(intersect(out.joint[0], out.joint[1]), intersect(out.joint[2], out.joint[3]));
-  out.wrist = intersect(intersect(out.joint[4], out.joint[5]), out.joint[6]);
-  out.all = intersect(out.arm, out.wrist);
-  return out;
+  std::array<ConfigurationArcs, 8> gcs;
+  const int k = (gc & 2) ? 1 : 0;
+  assemble_elbow(elbow_sets(robot, forms.elbow[k]), k, gcs);
+  return gcs[gc];
 }
 
 FeasibleArcs feasible_arcs(const Robot& robot, const SwivelForms& forms) {
   FeasibleArcs out;
   out.reach = forms.reach;
   if (forms.reach != Reach::Ok) return out;
-  for (int gc = 0; gc < 8; ++gc) {
-    out.gc[gc] = configuration_arcs(robot, forms, gc);
-    out.union_all = unite(out.union_all, out.gc[gc].all);
-  }
+  for (int k = 0; k < 2; ++k) assemble_elbow(elbow_sets(robot, forms.elbow[k]), k, out.gc);
+  IntervalSet pieces;
+  for (const auto& c : out.gc) pieces.insert(pieces.end(), c.all.begin(), c.all.end());
+  out.union_all = normalized(std::move(pieces));
   return out;
 }
 
@@ -206,9 +319,11 @@ std::vector<double> joint_crossings(const SwivelForms& forms, int gc, int joint,
   const JointForm f = joint_form(el, joint);
   std::vector<double> out;
   if (f.constant) return out;
-  std::vector<Root> r;
-  crossings(f, sign_for(gc, joint), level, r);
-  for (const Root& x : r) out.push_back(wrap_angle(x.psi + el.psi_offset));
+  Events ev[2];
+  bool jump = false;
+  joint_events(f, level, 10.0 /* beyond any angle: no crossing */, ev, jump);
+  const Events& mine = ev[sign_for(gc, joint) > 0 ? 0 : 1];
+  for (int i = 0; i < mine.n; ++i) out.push_back(wrap_angle(mine.e[i].psi + el.psi_offset));
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -219,9 +334,10 @@ std::vector<double> branch_points(const SwivelForms& forms, int gc) {
   for (int j : {0, 2, 4, 6}) {
     const auto w = joint_crossings(forms, gc, j, kPi);
     out.insert(out.end(), w.begin(), w.end());
-    std::vector<double> jumps;
-    jump_points(joint_form(el, j), jumps);
-    for (double p : jumps) out.push_back(wrap_angle(p + el.psi_offset));
+    const JointForm f = joint_form(el, j);
+    const Roots r = roots_of(f.u);
+    for (int i = 0; i < r.n; ++i)
+      if (std::abs(f.v.at(r.s[i], r.c[i])) < 1e-12) out.push_back(wrap_angle(r.psi[i] + el.psi_offset));
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -16,14 +16,16 @@ IntervalSet normalized(IntervalSet s) {
   }
   s.erase(std::remove_if(s.begin(), s.end(), [](const Interval& i) { return !(i.lo <= i.hi); }), s.end());
   std::sort(s.begin(), s.end(), [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
-  IntervalSet out;
-  for (const auto& i : s) {
-    if (!out.empty() && i.lo <= out.back().hi)
-      out.back().hi = std::max(out.back().hi, i.hi);
+  // Merge in place: [0, n) holds the merged prefix.
+  size_t n = 0;
+  for (size_t k = 0; k < s.size(); ++k) {
+    if (n > 0 && s[k].lo <= s[n - 1].hi)
+      s[n - 1].hi = std::max(s[n - 1].hi, s[k].hi);
     else
-      out.push_back(i);
+      s[n++] = s[k];
   }
-  return out;
+  s.resize(n);
+  return s;
 }
 
 IntervalSet arc(double from, double length) {
@@ -46,13 +48,14 @@ IntervalSet unite(const IntervalSet& a, const IntervalSet& b) {
 
 IntervalSet intersect(const IntervalSet& a, const IntervalSet& b) {
   IntervalSet out;
+  out.reserve(a.size() + b.size());
   size_t i = 0, j = 0;
   while (i < a.size() && j < b.size()) {
     const double lo = std::max(a[i].lo, b[j].lo), hi = std::min(a[i].hi, b[j].hi);
     if (lo <= hi) out.push_back({lo, hi});
     (a[i].hi < b[j].hi) ? ++i : ++j;
   }
-  return normalized(std::move(out));
+  return out;  // sorted and disjoint when a and b are
 }
 
 IntervalSet complement(const IntervalSet& s) {
