@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/arcs.hpp"
 #include "analysis/kinematics.hpp"
 #include "analysis/rotation.hpp"
 #include "tests/cli_run.hpp"
@@ -150,4 +151,44 @@ TEST(Cli, RobotFileAndPsiReferenceOptions) {
                             "--psi 0.3 --gc 3 --json");
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(json::parse(b.out)["psi_reference"], "seed001");
+}
+
+TEST(CliArcs, JsonMatchesTheLibrary) {
+  const auto r = run_swivel("arcs --position 0.5,-0.175,0.3 --rotation 0,0,1,1,0,0,0,1,0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["robot"], "iiwa7");
+  EXPECT_EQ(j["joints"], "all");
+  ASSERT_EQ(j["arcs"].size(), 8u);
+  Mat3 R;
+  R << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  const FeasibleArcs arcs = feasible_arcs(load_robot("iiwa7"), Pose{R, {0.5, -0.175, 0.3}});
+  for (int gc = 0; gc < 8; ++gc) {
+    const auto& iv = j["arcs"][gc]["intervals"];
+    ASSERT_EQ(iv.size(), arcs.gc[gc].all.size());
+    for (size_t i = 0; i < iv.size(); ++i) {
+      EXPECT_DOUBLE_EQ(iv[i][0].get<double>(), arcs.gc[gc].all[i].lo);
+      EXPECT_DOUBLE_EQ(iv[i][1].get<double>(), arcs.gc[gc].all[i].hi);
+      EXPECT_GE(iv[i][0].get<double>(), -kPi);
+      EXPECT_LE(iv[i][1].get<double>(), kPi);
+    }
+  }
+  EXPECT_EQ(j["union"].size(), arcs.union_all.size());
+}
+
+TEST(CliArcs, JointGroupsAndDegrees) {
+  const auto w = run_swivel("arcs --deg --position 0.5,-0.175,0.3 --rotation 0,0,1,1,0,0,0,1,0 --joints wrist --gc 3 --json");
+  ASSERT_EQ(w.code, 0) << w.err;
+  const json j = json::parse(w.out);
+  EXPECT_EQ(j["arcs"].size(), 1u);
+  EXPECT_EQ(j["arcs"][0]["gc"], 3);
+  for (const auto& iv : j["arcs"][0]["intervals"]) {
+    EXPECT_GE(iv[0].get<double>(), -180.0);
+    EXPECT_LE(iv[1].get<double>(), 180.0);
+  }
+  const auto bad = run_swivel("arcs --position 0.5,-0.175,0.3 --rotation 0,0,1,1,0,0,0,1,0 --joints elbow");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "--joints: 'elbow' is not a joint group (allowed: all, arm, wrist, 1..7)\n");
+  const auto table = run_swivel("arcs --position 0.5,-0.175,0.3 --rotation 0,0,1,1,0,0,0,1,0 --joints 4");
+  EXPECT_NE(table.out.find("union"), std::string::npos);
 }
