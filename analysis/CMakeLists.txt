@@ -6,9 +6,23 @@ add_library(swivel_analysis
   ik.cpp
   configuration.cpp
   intervals.cpp
+  stiffness.cpp
+  manipulability.cpp
+  indices.cpp
   arcs.cpp
   sweep.cpp
+  path.cpp
+  parallel.cpp
+  metric.cpp
+  path_analysis.cpp
+  feasibility_map.cpp
+  optimal_psi.cpp
+  planner.cpp
+  placement.cpp
+  study_file.cpp
+  study_results.cpp
 )
 target_include_directories(swivel_analysis PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(swivel_analysis PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(swivel_analysis PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)
 target_compile_definitions(swivel_analysis PRIVATE SWIVEL_ASSET_DIR="${SWIVEL_ASSET_DIR}")

@@ -9,68 +9,12 @@
 
 #include "analysis/input_error.hpp"
 #include "analysis/rotation.hpp"
+#include "analysis/yaml_reader.hpp"
 
 namespace swivel {
 namespace {
 
 constexpr double kDeg = kPi / 180.0;
-
-// Error helper carrying the file name and the YAML position.
-struct Reader {
-  std::string file;
-
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& problem,
-                         const std::string& allowed = "") const {
-    std::ostringstream os;
-    os << file << ":" << (at.Mark().line >= 0 ? at.Mark().line + 1 : 1) << ": " << key << ": " << problem;
-    if (!allowed.empty()) os << " (allowed: " << allowed << ")";
-    throw InputError(os.str());
-  }
-
-  void only_keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& keys) const {
-    if (!map.IsMap()) fail(map, where, "must be a mapping");
-    for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
-      if (!keys.count(k)) {
-        std::string allowed;
-        for (const auto& a : keys) allowed += (allowed.empty() ? "" : ", ") + a;
-        fail(kv.first, where.empty() ? k : where + "." + k, "unknown key", allowed);
-      }
-    }
-  }
-
-  YAML::Node need(const YAML::Node& map, const std::string& where, const std::string& key) const {
-    YAML::Node n = map[key];
-    if (!n) fail(map, where.empty() ? key : where + "." + key, "missing");
-    return n;
-  }
-
-  double number(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "must be a number");
-    double v;
-    if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v)) fail(n, key, "must be a finite number, got '" + n.Scalar() + "'");
-    return v;
-  }
-
-  double positive(const YAML::Node& n, const std::string& key) const {
-    const double v = number(n, key);
-    if (!(v > 0)) fail(n, key, "must be positive, got " + n.Scalar(), "> 0");
-    return v;
-  }
-
-  std::string text(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "must be a string");
-    return n.Scalar();
-  }
-
-  template <int N>
-  Eigen::Matrix<double, N, 1> vector(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsSequence() || n.size() != N) fail(n, key, "must be a list of " + std::to_string(N) + " numbers");
-    Eigen::Matrix<double, N, 1> v;
-    for (int i = 0; i < N; ++i) v[i] = number(n[i], key + "[" + std::to_string(i) + "]");
-    return v;
-  }
-};
 
 }  // namespace
 
@@ -83,13 +27,8 @@ std::string asset_dir() {
 }
 
 Robot parse_robot(const std::string& yaml_text, const std::string& file) {
-  Reader r{file};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": (yaml): " + e.msg);
-  }
+  YamlReader r{file};
+  const YAML::Node root = load_yaml(yaml_text, file);
   if (!root || root.IsNull()) throw InputError(file + ":1: (file): empty robot file");
   r.only_keys(root, "", {"name", "lengths_m", "joint_limits_deg", "joint_speed_limits_deg_s", "joint_stiffness", "tool"});
 

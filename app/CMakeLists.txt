@@ -3,7 +3,12 @@ add_executable(swivel
   cli_common.cpp
   cmd_fk.cpp
   cmd_ik.cpp
+  cmd_stiffness.cpp
+  cmd_manip.cpp
   cmd_arcs.cpp
+  cmd_study.cpp
+  output_file.cpp
+  progress.cpp
 )
 target_link_libraries(swivel PRIVATE swivel_analysis CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(swivel PRIVATE SWIVEL_VERSION="${PROJECT_VERSION}")

@@ -17,7 +17,10 @@ int main(int argc, char** argv) {
   swivel::cli::Action action;
   swivel::cli::add_fk_command(app, action);
   swivel::cli::add_ik_command(app, action);
+  swivel::cli::add_stiffness_command(app, action);
+  swivel::cli::add_manip_command(app, action);
   swivel::cli::add_arcs_command(app, action);
+  swivel::cli::add_study_command(app, action);
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
     bool known = false;

@@ -11,8 +11,14 @@ add_executable(swivel_tests
   test_ik.cpp
   test_configuration.cpp
   test_arcs.cpp
+  test_study.cpp
+  test_study_cli.cpp
   test_robot_file.cpp
   test_cli.cpp
+  test_stiffness.cpp
+  test_manipulability.cpp
+  test_indices.cpp
+  test_cli_analysis.cpp
 )
 target_link_libraries(swivel_tests PRIVATE swivel_test_support GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 add_dependencies(swivel_tests swivel)

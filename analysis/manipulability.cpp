@@ -1,0 +1,131 @@
+#include "analysis/manipulability.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "analysis/kinematics.hpp"
+
+namespace swivel {
+namespace {
+
+// The eigen-decomposition of A = J Jᵀ as an ellipsoid (seed 001 eqs.
+// (3.15)–(3.22)).
+template <int N>
+ManipEllipsoid<N> ellipsoid_of(const Eigen::Matrix<double, N, N>& A) {
+  using Mat = Eigen::Matrix<double, N, N>;
+  // 3×3: Eigen's closed-form (trigonometric) solver, ~3× faster than its
+  // QR iteration, residual ‖A V − V Λ‖ ~ 1e-15·‖A‖ in the tests. 6×6:
+  // tridiagonalization and implicit QR (Householder, Givens).
+  const Mat S = 0.5 * (A + A.transpose());
+  Eigen::SelfAdjointEigenSolver<Mat> es;
+  if constexpr (N == 3)
+    es.computeDirect(S);
+  else
+    es.compute(S);
+  const Eigen::Matrix<double, N, 1> lambda = es.eigenvalues();  // ascending
+  const Mat& V = es.eigenvectors();
+  ManipEllipsoid<N> e;
+  const double lambda_max = std::max(0.0, lambda[N - 1]);
+  // Eigenvalues of J Jᵀ carry absolute errors ~ ε·λ_max: below 8ε·λ_max the
+  // rank is lost to working precision.
+  const double zero = 8.0 * std::numeric_limits<double>::epsilon() * lambda_max;
+  e.yoshikawa = 1.0;
+  for (int i = 0; i < N; ++i) {
+    const double l = lambda[N - 1 - i];  // descending
+    e.sigma[i] = l > zero ? std::sqrt(l) : 0.0;
+    e.force[i] = e.sigma[i] > 0 ? 1.0 / e.sigma[i] : std::numeric_limits<double>::infinity();
+    e.yoshikawa *= e.sigma[i];
+    Eigen::Matrix<double, N, 1> v = V.col(N - 1 - i);
+    int k = 0;
+    v.cwiseAbs().maxCoeff(&k);
+    if (v[k] < 0) v = -v;
+    e.axes.col(i) = v.array() + 0.0;  // −0 → +0 for printing
+  }
+  if constexpr (N == 3) e.axes.col(2) = e.axes.col(0).cross(e.axes.col(1)).array() + 0.0;
+  e.inverse_condition = e.sigma[0] > 0 ? e.sigma[N - 1] / e.sigma[0] : 0.0;
+  return e;
+}
+
+}  // namespace
+
+PositionJacobian position_jacobian(const Jacobian& J, double d_wf_m) {
+  const Vec3 z6 = J.block<3, 1>(3, 6);
+  PositionJacobian Jp;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 zi = J.block<3, 1>(3, i);
+    Jp.col(i) = J.block<3, 1>(0, i) - d_wf_m * zi.cross(z6);  // seed 001 eq. (3.10)
+  }
+  return Jp;
+}
+
+Mat3 orientation_jacobian(const Jacobian& J) { return J.block<3, 3>(3, 4); }  // seed 001 eq. (3.12), ω rows
+
+ManipEllipsoid<6> manipulability_ellipsoid(const Jacobian& J) {
+  return ellipsoid_of<6>(J * J.transpose());  // seed 001 eqs. (3.7)–(3.8)
+}
+ManipEllipsoid<3> manipulability_ellipsoid(const PositionJacobian& Jp) {
+  return ellipsoid_of<3>(Jp * Jp.transpose());  // seed 001 eqs. (3.9), (3.15)
+}
+ManipEllipsoid<3> manipulability_ellipsoid(const Mat3& Jo) {
+  return ellipsoid_of<3>(Jo * Jo.transpose());  // seed 001 eq. (3.11)
+}
+
+Manipulability manipulability(const Jacobian& J, double d_wf_m, const Vec3& wrist) {
+  Manipulability m;
+  m.whole = manipulability_ellipsoid(J);
+  m.position = manipulability_ellipsoid(position_jacobian(J, d_wf_m));
+  m.orientation = manipulability_ellipsoid(orientation_jacobian(J));
+  m.wrist = wrist;
+  return m;
+}
+
+Manipulability manipulability(const Robot& robot, const Joints& q) {
+  const Jacobian J = jacobian(robot, q);
+  const Pose f = flange_pose(robot, q);
+  const Vec3 wrist = f.p - robot.d_wf_m * f.R.col(2);  // seed 000 eq. (31)
+  return manipulability(J, robot.d_wf_m, wrist);
+}
+
+ManipulabilityFigures manipulability_figures(const Robot& robot, const Joints& q, const Vec3& p_m) {
+  const Jacobian J = jacobian(robot, q);
+  const Pose f = flange_pose(robot, q);
+  ManipulabilityFigures out;
+  out.wrist = f.p - robot.d_wf_m * f.R.col(2);
+  const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(A);
+  if (llt.info() == Eigen::Success) out.yoshikawa = llt.matrixLLT().diagonal().prod();  // √det = Π L_ii
+  const ManipEllipsoid<3> pos = manipulability_ellipsoid(position_jacobian(J, robot.d_wf_m));
+  out.position_sigma_max = pos.sigma[0];
+  const Vec3 d = p_m - out.wrist;
+  if (!(d.norm() > 0)) throw std::invalid_argument("the next point P_M coincides with the wrist centre");
+  out.M = ellipsoid_radius(pos, d);
+  return out;
+}
+
+double ellipsoid_radius(const ManipEllipsoid<3>& e, const Vec3& d) {
+  const double n = d.norm();
+  if (!(std::isfinite(n) && n > 0)) throw std::invalid_argument("direction must be a finite non-zero vector");
+  const Vec3 dh = d / n;
+  // d̂ᵀ (J Jᵀ)⁻¹ d̂ in the eigenbasis: Σ (u_i·d̂)² / σ_i².
+  double s = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double c = e.axes.col(i).dot(dh);
+    if (e.sigma[i] > 0)
+      s += c * c / (e.sigma[i] * e.sigma[i]);
+    else if (std::abs(c) > 1e-12)
+      return 0.0;  // d̂ leaves the flat ellipsoid at once
+  }
+  return s > 0 ? 1.0 / std::sqrt(s) : 0.0;
+}
+
+double capacity_toward(const Manipulability& m, const Vec3& p_m) {
+  const Vec3 d = p_m - m.wrist;
+  if (!(d.norm() > 0)) throw std::invalid_argument("the next point P_M coincides with the wrist centre");
+  return ellipsoid_radius(m.position, d);
+}
+
+}  // namespace swivel

@@ -1,0 +1,55 @@
+// A path study (assets/studies/*.yaml; the format is documented in
+// assets/studies/seed000_thin_wall.yaml).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "analysis/feasibility_map.hpp"
+#include "analysis/metric.hpp"
+#include "analysis/path.hpp"
+#include "analysis/planner.hpp"
+
+namespace swivel {
+
+struct Study {
+  std::string name, file, description;
+  Robot robot;
+  Path path;
+  std::vector<int> configurations;
+  // ψ in the study file and in every output of the study is
+  // ψ_study = ψ_swivel − psi_shift: 0, or seed 000's convention when the
+  // configuration is given by its four flags (analysis/configuration.hpp).
+  double psi_shift_rad = 0;
+  PsiReference reference = PsiReference::Shimizu;
+  Metric metric;
+  PlannerSettings planner;
+  // Feasibility maps (seed 000 figs. 18–25), in swivel ψ.
+  Grid map_grid;
+  std::vector<double> map_psi;
+  std::vector<Interval> map_bands_study;  // as written: study ψ, lo < hi < lo + 2π (may pass ±π)
+  // The profile placement (seed 000 figs. 26–30): the path's first point
+  // moved to (x, z), with constant-ψ comparisons (swivel ψ).
+  double profile_x_m = 0, profile_z_m = 0;
+  std::vector<double> profile_psi;
+  // Best placement (seed 000 §7).
+  bool has_placement = false;
+  Grid placement_grid;
+  double placement_lambda = 1.0;
+  double placement_resolution_rad = 2.0 * kPi / 180;
+
+  double to_study_psi(double psi_swivel) const { return wrap_angle(psi_swivel - psi_shift_rad); }
+  double to_swivel_psi(double psi_study) const { return wrap_angle(psi_study + psi_shift_rad); }
+  // The bands in swivel ψ for feasibility_maps (lo > hi: across ±π).
+  std::vector<Interval> map_bands() const {
+    std::vector<Interval> out;
+    for (const auto& b : map_bands_study) out.push_back({to_swivel_psi(b.lo), to_swivel_psi(b.hi)});
+    return out;
+  }
+};
+
+// `spec` is a path, or "seed000" / "seed001" for the shipped studies.
+Study load_study(const std::string& spec);
+Study parse_study(const std::string& yaml_text, const std::string& file);
+
+}  // namespace swivel

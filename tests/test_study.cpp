@@ -1,0 +1,395 @@
+// Study files, feasibility maps, the pointwise optimum and the planner.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "analysis/arcs.hpp"
+#include "analysis/feasibility_map.hpp"
+#include "analysis/input_error.hpp"
+#include "analysis/kinematics.hpp"
+#include "analysis/optimal_psi.hpp"
+#include "analysis/planner.hpp"
+#include "analysis/rotation.hpp"
+#include "analysis/study.hpp"
+#include "analysis/study_results.hpp"
+#include "tests/test_support.hpp"
+
+using namespace swivel;
+
+namespace {
+
+const char* kStudy = R"(name: t
+robot: iiwa7
+path:
+  type: line
+  start_m: [0.5, -0.05, 0.6]
+  end_m: [0.5, 0.05, 0.6]
+  points: 6
+orientation:
+  rotation: [[0, 0, 1], [1, 0, 0], [0, 1, 0]]
+configuration:
+  gc: [2, 6]
+metric:
+  kind: k_xx
+tool_speed_m_s: 0.05
+map:
+  x_m: [0.3, 0.7, 5]
+  z_m: [0.2, 0.8, 4]
+  psi_deg: [0, 90]
+  psi_bands_deg: [[-20, 20]]
+profile:
+  x_m: 0.5
+  z_m: 0.6
+  psi_deg: [0, 30]
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_study(text, "s.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(StudyFile, ShippedStudiesLoad) {
+  const Study a = load_study("seed000");
+  EXPECT_EQ(a.path.poses.size(), 36u);
+  EXPECT_NEAR(a.path.s_m.back(), 0.35, 1e-12);
+  EXPECT_EQ(a.configurations, std::vector<int>{5});  // flags all 1 → gc 5 at ψ + π
+  EXPECT_NEAR(a.psi_shift_rad, kPi, 1e-15);
+  EXPECT_EQ(a.map_grid.cells(), 101 * 101);
+  EXPECT_EQ(a.map_psi.size(), 13u);
+  EXPECT_TRUE(a.has_placement);
+  const Study b = load_study("seed001");
+  EXPECT_EQ(b.configurations.size(), 8u);
+  EXPECT_EQ(b.metric.kind, MetricKind::CTot);
+  // The fig. 2.18 pose is the path's middle point.
+  EXPECT_LT((b.path.poses[15].p - Vec3(-0.1, -0.1, 0.8)).norm(), 1e-12);
+  EXPECT_LT((b.path.poses[15].R - rotation_from_rpy({kPi / 2, 0, 0})).norm(), 1e-15);
+}
+
+struct StudyError {
+  const char* from;
+  const char* to;
+  const char* expect;
+};
+class StudyFileErrors : public ::testing::TestWithParam<StudyError> {};
+
+TEST_P(StudyFileErrors, OneLineWithFileLineKey) {
+  const std::string msg = error_of(replace(kStudy, GetParam().from, GetParam().to));
+  EXPECT_TRUE(std::regex_search(msg, std::regex(GetParam().expect))) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, StudyFileErrors,
+    ::testing::Values(
+        StudyError{"name: t\n", "", R"(^s\.yaml:1: name: missing$)"},
+        StudyError{"robot: iiwa7", "robot: iiwa9", R"(^s\.yaml:2: robot: .*cannot open robot file)"},
+        StudyError{"  type: line", "  type: spline", R"(^s\.yaml:4: path\.type: unknown path type 'spline' \(allowed: line, waypoints\)$)"},
+        StudyError{"  points: 6", "  points: 2.5", R"(^s\.yaml:7: path\.points: must be an integer in 1\.\.100000, got 2\.5$)"},
+        StudyError{"  points: 6", "  pts: 6", R"(^s\.yaml:7: path\.pts: unknown key)"},
+        StudyError{"  end_m: [0.5, 0.05, 0.6]", "  end_m: [0.5, -0.05, 0.6]", R"(path\.end_m: equals start_m)"},
+        StudyError{"[0, 1, 0]]", "[0, 2, 0]]", R"(^s\.yaml:9: orientation\.rotation: not a rotation matrix)"},
+        StudyError{"  gc: [2, 6]", "  gc: [2, 9]", R"(^s\.yaml:11: configuration\.gc\[1\]: must be an integer in 0\.\.7, got 9$)"},
+        StudyError{"  gc: [2, 6]", "  seed000_flags: {shoulder: 1, elbow_position: 0, elbow_orientation: 1, wrist: 1}",
+                   R"(configuration\.seed000_flags\.elbow_position: must be 1 or -1, got 0 \(allowed: 1, -1\)$)"},
+        StudyError{"  kind: k_xx", "  kind: torque", R"(^s\.yaml:13: metric\.kind: unknown metric 'torque' \(allowed: k_xx, k_u, yoshikawa, M, c_tot\)$)"},
+        StudyError{"  kind: k_xx", "  kind: k_u\n  direction: [0, 0, 0]", R"(metric\.direction: zero vector)"},
+        StudyError{"tool_speed_m_s: 0.05", "tool_speed_m_s: -1", R"(^s\.yaml:14: tool_speed_m_s: must be positive)"},
+        StudyError{"  x_m: [0.3, 0.7, 5]", "  x_m: [0.7, 0.3, 5]", R"(map\.x_m: from must be below to)"},
+        StudyError{"  x_m: [0.3, 0.7, 5]", "  x_m: [0.3, 0.7]", R"(map\.x_m: must be \[from, to, count\])"},
+        StudyError{"  psi_bands_deg: [[-20, 20]]", "  psi_bands_deg: [[20, -20]]", R"(map\.psi_bands_deg\[0\]: must be \[from, to\])"},
+        StudyError{"profile:\n  x_m: 0.5\n", "profile:\n", R"(profile\.x_m: missing)"},
+        StudyError{"metric:", "colour: red\nmetric:", R"(^s\.yaml:12: colour: unknown key)"}));
+
+TEST(StudyFile, WaypointPathWithPerPointOrientation) {
+  const std::string text = replace(kStudy, "  type: line\n  start_m: [0.5, -0.05, 0.6]\n  end_m: [0.5, 0.05, 0.6]\n  points: 6\n",
+                                   "  type: waypoints\n  waypoints_m: [[0.5, 0, 0.6], [0.5, 0.1, 0.6], [0.4, 0.1, 0.6]]\n"
+                                   "  rpy_deg_per_waypoint: [[180, 0, 0], [180, 0, 10], [180, 0, 20]]\n");
+  const Study st = parse_study(text, "s.yaml");
+  ASSERT_EQ(st.path.poses.size(), 3u);
+  EXPECT_NEAR(st.path.s_m[2], 0.2, 1e-12);
+  EXPECT_LT((st.path.poses[2].R - rotation_from_rpy({kPi, 0, 20 * kPi / 180})).norm(), 1e-15);
+}
+
+// ---- Feasibility maps against the IK at every cell ----------------------
+
+TEST(FeasibilityMap, CellsAgreeWithTheIkAndWithDenseSampling) {
+  const Study st = parse_study(kStudy, "s.yaml");
+  const FeasibilityMaps m = feasibility_maps(st.robot, st.path, st.configurations, st.reference, st.map_grid, st.map_psi,
+                                             st.map_bands());
+  int feasible = 0;
+  for (int c = 0; c < st.map_grid.cells(); ++c) {
+    const Path p = placed_at(st.path, st.map_grid.x(c % st.map_grid.nx), st.map_grid.z(c / st.map_grid.nx));
+    bool reach = true;
+    for (const Pose& pose : p.poses) reach = reach && swivel_forms(st.robot, pose).reach == Reach::Ok;
+    EXPECT_EQ(m.reach_outside[c], !reach);
+    if (!reach) {
+      EXPECT_EQ(m.some_psi[c], Cell::OutsideWorkspace);
+      continue;
+    }
+    // Fixed ψ: some allowed configuration within limits at every point.
+    for (size_t k = 0; k < st.map_psi.size(); ++k) {
+      bool ok = false;
+      for (int gc : st.configurations) {
+        bool all = true;
+        for (const Pose& pose : p.poses) all = all && solve_ik(st.robot, pose, st.map_psi[k], gc)->within_limits;
+        ok = ok || all;
+      }
+      EXPECT_EQ(m.at_psi[k][c], ok ? Cell::Feasible : Cell::JointLimits) << "cell " << c << " psi " << k;
+      feasible += ok;
+    }
+    // Some ψ at every point / one constant ψ: dense sampling (1 mrad).
+    bool some = false, constant = false, band = false;
+    for (int gc : st.configurations) {
+      std::vector<bool> point_ok(p.poses.size(), false);
+      bool band_ok = true;
+      for (int i = 0; i < 6283; ++i) {
+        const double psi = -kPi + i * 1e-3;
+        bool all = true;
+        for (size_t k = 0; k < p.poses.size(); ++k) {
+          const bool w = solve_ik(st.robot, p.poses[k], psi, gc)->within_limits;
+          point_ok[k] = point_ok[k] || w;
+          all = all && w;
+        }
+        constant = constant || all;
+        if (std::abs(psi) <= 20 * kPi / 180) band_ok = band_ok && all;
+      }
+      bool every = true;
+      for (bool b : point_ok) every = every && b;
+      some = some || every;
+      band = band || band_ok;
+    }
+    EXPECT_EQ(m.some_psi[c] == Cell::Feasible, some) << "cell " << c;
+    EXPECT_EQ(m.constant_psi[c] == Cell::Feasible, constant) << "cell " << c;
+    if (m.band[0][c] == Cell::Feasible) {
+      EXPECT_TRUE(band) << "cell " << c;
+    } else if (band) {
+      // Sampling at 1 mrad can miss a gap: the exact sets name one. At the
+      // middle of each configuration's uncovered part of the band, the IK
+      // must leave the limits at some point.
+      const IntervalSet b{{-20 * kPi / 180, 20 * kPi / 180}};
+      for (int gc : st.configurations) {
+        IntervalSet common = full_circle();
+        for (const Pose& pose : p.poses) common = intersect(common, feasible_arcs(st.robot, pose).gc[gc].all);
+        const IntervalSet gap = intersect(b, complement(common));
+        ASSERT_FALSE(gap.empty()) << "cell " << c;
+        const double psi = (gap[0].lo + gap[0].hi) / 2;
+        bool violated = false;
+        for (const Pose& pose : p.poses) violated = violated || !solve_ik(st.robot, pose, psi, gc)->within_limits;
+        EXPECT_TRUE(violated) << "cell " << c << " gc " << gc << " psi " << psi << " gap width " << gap[0].width();
+      }
+    }
+  }
+  EXPECT_GT(feasible, 0);
+}
+
+TEST(FeasibilityMap, SphereShellTestIsSeed000Eq94) {
+  const Robot r = load_robot("iiwa7");
+  EXPECT_TRUE(inside_sphere_shell(r, {0.5, 0, 0.34}));
+  EXPECT_FALSE(inside_sphere_shell(r, {0.3, 0, 0.34}));   // inside the inner sphere (d_se = 0.4)
+  EXPECT_TRUE(inside_sphere_shell(r, {0.8, 0, 0.34}));    // on the outer sphere: ≤
+  EXPECT_FALSE(inside_sphere_shell(r, {0.81, 0, 0.34}));
+}
+
+TEST(FeasibilityMap, ResultsDoNotDependOnTheThreadCount) {
+  const Study st = parse_study(kStudy, "s.yaml");
+  setenv("SWIVEL_THREADS", "1", 1);
+  const FeasibilityMaps a = feasibility_maps(st.robot, st.path, st.configurations, st.reference, st.map_grid, st.map_psi, st.map_bands());
+  setenv("SWIVEL_THREADS", "3", 1);
+  const FeasibilityMaps b = feasibility_maps(st.robot, st.path, st.configurations, st.reference, st.map_grid, st.map_psi, st.map_bands());
+  unsetenv("SWIVEL_THREADS");
+  EXPECT_EQ(a.at_psi, b.at_psi);
+  EXPECT_EQ(a.some_psi, b.some_psi);
+  EXPECT_EQ(a.constant_psi, b.constant_psi);
+  EXPECT_EQ(a.band, b.band);
+}
+
+TEST(FeasibilityMap, OneCellGridAndOnePointPath) {
+  Study st = parse_study(replace(replace(kStudy, "  x_m: [0.3, 0.7, 5]\n  z_m: [0.2, 0.8, 4]", "  x_m: [0.5, 0.5, 1]\n  z_m: [0.6, 0.6, 1]"),
+                                 "  points: 6", "  points: 1"),
+                         "s.yaml");
+  EXPECT_EQ(st.path.poses.size(), 1u);
+  const FeasibilityMaps m = feasibility_maps(st.robot, st.path, st.configurations, st.reference, st.map_grid, st.map_psi, st.map_bands());
+  ASSERT_EQ(m.some_psi.size(), 1u);
+  EXPECT_EQ(m.some_psi[0], m.constant_psi[0]);  // one point: "some ψ" is "one ψ"
+}
+
+// ---- Pointwise optimum ---------------------------------------------------
+
+TEST(OptimalPsi, BeatsDenseSamplingInsideTheArcs) {
+  const Study st = parse_study(kStudy, "s.yaml");
+  const PathAnalysis a = analyze_path(st.robot, st.path, st.configurations, st.reference, st.metric);
+  ASSERT_TRUE(a.reachable());
+  const auto opt = pointwise_optimum(st.robot, a, st.metric);
+  for (size_t k = 0; k < opt.size(); k += 2) {
+    double best = -1;
+    for (int gc : st.configurations)
+      for (int i = 0; i < 20000; ++i) {
+        const double psi = -kPi + i * (2 * kPi / 20000);
+        if (const auto v = metric_at(st.robot, a, st.metric, int(k), gc, psi)) best = std::max(best, *v);
+      }
+    ASSERT_TRUE(opt[k].feasible);
+    EXPECT_GE(opt[k].metric, best * (1 - 1e-9)) << "point " << k;
+    EXPECT_TRUE(solve_ik(st.robot, st.path.poses[k], opt[k].psi, opt[k].gc)->within_limits);
+    EXPECT_NEAR(*metric_at(st.robot, a, st.metric, int(k), opt[k].gc, opt[k].psi), opt[k].metric, 1e-6 * opt[k].metric);
+  }
+}
+
+// ---- Planner ---------------------------------------------------------------
+
+namespace {
+
+// A path of poses turned about the base axis: the arm turns rigidly with
+// q1, so the metric's dependence on ψ is the same at every point and the
+// optimum ψ is constant (Shimizu's reference turns with the arm).
+Path turning_path(const Robot& robot, int n, double step_rad) {
+  Joints q0;
+  q0 << 0.2, 0.6, 0.3, -1.3, 0.4, 0.9, 0.1;
+  const Pose p0 = flange_pose(robot, q0);
+  std::vector<Vec3> pts;
+  std::vector<Mat3> rots;
+  for (int k = 0; k < n; ++k) {
+    const Mat3 Rz = Eigen::AngleAxisd(k * step_rad, Vec3::UnitZ()).toRotationMatrix();
+    pts.push_back(Rz * p0.p);
+    rots.push_back(Rz * p0.R);
+  }
+  return waypoint_path(pts, rots);
+}
+
+}  // namespace
+
+TEST(Planner, ConstantPsiOptimumIsFoundExactly) {
+  const Robot robot = load_robot("iiwa7");
+  const Path path = turning_path(robot, 8, 0.02);
+  Metric metric;
+  metric.kind = MetricKind::Yoshikawa;
+  const PathAnalysis a = analyze_path(robot, path, {2}, PsiReference::Shimizu, metric);
+  PlannerSettings st;
+  st.resolution_rad = 1.0 * kPi / 180;
+  st.tool_speed_m_s = 0.01;
+  const Plan plan = plan_path(robot, path, a, metric, st);
+  ASSERT_TRUE(plan.found) << plan.why;
+  const Plan constant = best_constant_psi(robot, path, a, metric, st);
+  ASSERT_TRUE(constant.found);
+  for (const auto& s : plan.steps) EXPECT_NEAR(s.psi, plan.steps[0].psi, 1e-12);
+  EXPECT_NEAR(plan.objective, constant.objective, 1e-9 * constant.objective);
+  // The pointwise optimum is that same ψ to the grid's resolution.
+  const auto opt = pointwise_optimum(robot, a, metric);
+  for (const auto& o : opt) EXPECT_NEAR(o.psi, plan.steps[0].psi, st.resolution_rad);
+}
+
+TEST(Planner, SpeedLimitsBindWhenTheToolIsFast) {
+  const Study st0 = load_study("seed000");
+  // The best placement of seed 000's path: the pointwise optimum jumps
+  // between two symmetric maxima, far beyond the joint-speed limits.
+  const Path path = placed_at(st0.path, 0.527, 0.83);
+  const PathAnalysis a = analyze_path(st0.robot, path, st0.configurations, st0.reference, st0.metric);
+  ASSERT_TRUE(a.reachable());
+  PlannerSettings st = st0.planner;
+  st.resolution_rad = 1.0 * kPi / 180;
+  const Plan slow = plan_path(st0.robot, path, a, st0.metric, st);
+  ASSERT_TRUE(slow.found) << slow.why;
+  st.tool_speed_m_s = 0.5;  // 10x faster: the bound shrinks 10x
+  const Plan fast = plan_path(st0.robot, path, a, st0.metric, st);
+  ASSERT_TRUE(fast.found) << fast.why;
+  bool binds = false;
+  for (const auto& s : fast.steps) {
+    EXPECT_LE(s.speed_ratio, 1.0 + 1e-9);
+    binds = binds || s.speed_binds;
+  }
+  EXPECT_TRUE(binds);
+  EXPECT_LE(fast.objective, slow.objective + 1e-6);
+  // Neither beats the pointwise optimum, which ignores the speed limits.
+  double upper = 0;
+  for (const auto& o : pointwise_optimum(st0.robot, a, st0.metric)) upper += o.metric;
+  EXPECT_LE(slow.objective, upper * (1 + 1e-12));
+  const Plan constant = best_constant_psi(st0.robot, path, a, st0.metric, st);
+  EXPECT_GE(slow.objective, constant.objective - 1e-6);
+}
+
+TEST(Planner, InfeasibleCasesSayWhy) {
+  const Robot robot = load_robot("iiwa7");
+  Metric metric;
+  metric.kind = MetricKind::Yoshikawa;
+  // Out of reach.
+  const Path far = line_path({0.9, 0, 0.4}, {1.0, 0, 0.4}, 3, Mat3::Identity());
+  const PathAnalysis a1 = analyze_path(robot, far, {0}, PsiReference::Shimizu, metric);
+  const Plan p1 = plan_path(robot, far, a1, metric, {});
+  EXPECT_FALSE(p1.found);
+  EXPECT_NE(p1.why.find("point 0 (s = 0 m) is out of reach"), std::string::npos) << p1.why;
+  // No ψ within the limits (seed 000's path at x = 0.5, z = 0.3: |q4| > 120°).
+  const Study st = load_study("seed000");
+  const Path mid = placed_at(st.path, 0.5, 0.3);
+  const PathAnalysis a2 = analyze_path(st.robot, mid, st.configurations, st.reference, st.metric);
+  const Plan p2 = plan_path(st.robot, mid, a2, st.metric, st.planner);
+  EXPECT_FALSE(p2.found);
+  EXPECT_NE(p2.why.find("no psi keeps the joints within their limits"), std::string::npos) << p2.why;
+  // Too fast for any move: a path turning about the base axis needs q1 to
+  // follow it, 0.2 rad per step over 1.6 cm.
+  const Path turn = turning_path(robot, 4, 0.2);
+  const PathAnalysis a3 = analyze_path(robot, turn, {2}, PsiReference::Shimizu, metric);
+  PlannerSettings fast;
+  fast.tool_speed_m_s = 5.0;
+  fast.resolution_rad = 2 * kPi / 180;
+  const Plan p3 = plan_path(robot, turn, a3, metric, fast);
+  EXPECT_FALSE(p3.found);
+  EXPECT_NE(p3.why.find("the joint-speed limits allow no move from point 0"), std::string::npos) << p3.why;
+  EXPECT_NE(p3.why.find("joint 1 at"), std::string::npos) << p3.why;
+}
+
+TEST(Planner, DynamicProgrammeEqualsBruteForce) {
+  // Three points, a 15° grid: every sequence of 24 × 24 × 24 states.
+  const Study st = parse_study(kStudy, "s.yaml");
+  const Path path = line_path({0.5, -0.03, 0.6}, {0.5, 0.03, 0.6}, 3, st.path.poses[0].R);
+  for (bool change : {false, true})
+    for (PlanObjective obj : {PlanObjective::Sum, PlanObjective::Worst}) {
+      PlannerSettings ps;
+      ps.resolution_rad = 15 * kPi / 180;
+      ps.objective = obj;
+      ps.tool_speed_m_s = 0.01;
+      ps.allow_configuration_change = change;
+      const std::vector<int> gcs{2, 3, 6};
+      const PathAnalysis a = analyze_path(st.robot, path, gcs, st.reference, st.metric);
+      const Plan plan = plan_path(st.robot, path, a, st.metric, ps);
+      const int N = 24;
+      double best = -INFINITY;
+      auto state = [&](int k, int c, int j, double& m, Joints& q) {
+        const double psi = -kPi + j * (2 * kPi / N);
+        const auto v = contains(a.arcs[k][gcs[c]].all, psi) ? metric_at(st.robot, a, st.metric, k, gcs[c], psi, &q)
+                                                             : std::nullopt;
+        if (!v) return false;
+        m = *v;
+        return true;
+      };
+      for (int c0 = 0; c0 < 3; ++c0)
+        for (int j0 = 0; j0 < N; ++j0)
+          for (int c1 = 0; c1 < 3; ++c1)
+            for (int j1 = 0; j1 < N; ++j1)
+              for (int c2 = 0; c2 < 3; ++c2)
+                for (int j2 = 0; j2 < N; ++j2) {
+                  if (!change && (c0 != c1 || c1 != c2)) continue;
+                  if (change && ((gcs[c0] ^ gcs[c1]) & ((gcs[c0] ^ gcs[c1]) - 1) || (gcs[c1] ^ gcs[c2]) & ((gcs[c1] ^ gcs[c2]) - 1))) continue;
+                  double m0, m1, m2;
+                  Joints q0, q1, q2;
+                  if (!state(0, c0, j0, m0, q0) || !state(1, c1, j1, m1, q1) || !state(2, c2, j2, m2, q2)) continue;
+                  if (speed_ratio(st.robot, q0, q1, path.s_m[1], ps.tool_speed_m_s) > 1 + 1e-9) continue;
+                  if (speed_ratio(st.robot, q1, q2, path.s_m[2] - path.s_m[1], ps.tool_speed_m_s) > 1 + 1e-9) continue;
+                  const double v = obj == PlanObjective::Sum ? m0 + m1 + m2 : std::min({m0, m1, m2});
+                  best = std::max(best, v);
+                }
+      ASSERT_TRUE(std::isfinite(best));
+      ASSERT_TRUE(plan.found) << plan.why;
+      EXPECT_NEAR(plan.objective, best, 1e-9 * std::abs(best)) << "change " << change << " objective " << int(obj);
+    }
+}

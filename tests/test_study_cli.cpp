@@ -1,0 +1,142 @@
+// swivel study: files written, summary contents, errors, determinism, and
+// the seed 000 claims the shipped study can check (docs/studies.md).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "analysis/study_results.hpp"
+#include "tests/cli_run.hpp"
+
+using namespace swivel;
+using nlohmann::json;
+
+namespace {
+
+const char* kSmall = R"(name: small
+robot: iiwa7
+path:
+  type: line
+  start_m: [0.5, -0.05, 0.6]
+  end_m: [0.5, 0.05, 0.6]
+  points: 6
+orientation:
+  rotation: [[0, 0, 1], [1, 0, 0], [0, 1, 0]]
+configuration:
+  gc: [2, 6]
+metric:
+  kind: k_u
+  direction: [1, 0, 0]
+tool_speed_m_s: 0.05
+map:
+  x_m: [0.3, 0.7, 9]
+  z_m: [0.2, 0.8, 7]
+  psi_deg: [0, 90]
+  psi_bands_deg: [[-20, 20]]
+profile:
+  x_m: 0.5
+  z_m: 0.6
+  psi_deg: [0, 30]
+placement:
+  x_m: [0.4, 0.6, 3]
+  z_m: [0.5, 0.7, 3]
+  lambda: 0.5
+  resolution_deg: 5
+)";
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/swivel_test_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST(StudyCli, WritesEveryTableAndTheSummary) {
+  const std::string file = write_temp("small.yaml", kSmall);
+  const std::string dir = "/tmp/swivel_test_small_out";
+  std::filesystem::remove_all(dir);
+  const auto r = test::run_swivel("study " + file + " -o " + dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"maps.csv", "profile.csv", "plan.csv", "constant_plan.csv", "placement.csv", "summary.json",
+                        "best_plan.csv", "best_profile.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  const json j = json::parse(test::slurp(dir + "/summary.json"));
+  EXPECT_EQ(j["study"], "small");
+  EXPECT_EQ(j["metric"]["kind"], "k_u");
+  EXPECT_EQ(j["maps"]["grid"]["nx"], 9);
+  EXPECT_EQ(j["maps"]["fixed_psi"].size(), 2u);
+  EXPECT_TRUE(j["profile"]["plan"]["found"].get<bool>());
+  EXPECT_LE(j["profile"]["plan"]["max_speed_ratio"].get<double>(), 1.0 + 1e-9);
+  EXPECT_EQ(j["placement"]["cells"], 9);
+  // maps.csv: a header and one row per cell.
+  EXPECT_EQ(test::line_count(test::slurp(dir + "/maps.csv")), 1 + 9 * 7);
+  EXPECT_EQ(test::line_count(test::slurp(dir + "/plan.csv")), 1 + 6);
+  EXPECT_EQ(test::slurp(dir + "/maps.csv").find("nan"), std::string::npos);
+  // No temporary files are left behind.
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(StudyCli, SameBytesWhateverTheThreadCount) {
+  const std::string file = write_temp("small2.yaml", kSmall);
+  const auto a = test::run_swivel("study " + file + " -o /tmp/swivel_test_t1");
+  ASSERT_EQ(a.code, 0) << a.err;
+  std::string cmd = "study " + file + " -o /tmp/swivel_test_t2";
+  setenv("SWIVEL_THREADS", "1", 1);
+  const auto b = test::run_swivel(cmd);
+  unsetenv("SWIVEL_THREADS");
+  ASSERT_EQ(b.code, 0) << b.err;
+  for (const char* f : {"maps.csv", "profile.csv", "plan.csv", "placement.csv", "best_plan.csv"})
+    EXPECT_EQ(test::slurp(std::string("/tmp/swivel_test_t1/") + f), test::slurp(std::string("/tmp/swivel_test_t2/") + f)) << f;
+}
+
+TEST(StudyCli, BadStudyFileExitsTwoWithOneLine) {
+  const std::string file = write_temp("bad.yaml", std::string(kSmall).replace(std::string(kSmall).find("k_u"), 3, "k_zz"));
+  const auto r = test::run_swivel("study " + file + " -o /tmp/swivel_test_bad");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, file + ":13: metric.kind: unknown metric 'k_zz' (allowed: k_xx, k_u, yoshikawa, M, c_tot)\n");
+  EXPECT_FALSE(std::filesystem::exists("/tmp/swivel_test_bad/maps.csv"));
+  const auto missing = test::run_swivel("study /nonexistent.yaml");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_EQ(missing.err, "/nonexistent.yaml:0: (file): cannot open study file\n");
+}
+
+TEST(StudyCli, UnwritableOutputIsAnError) {
+  const std::string file = write_temp("small3.yaml", kSmall);
+  const auto r = test::run_swivel("study " + file + " -o /proc/swivel_cannot");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--output: cannot create directory /proc/swivel_cannot"), std::string::npos) << r.err;
+}
+
+// Seed 000's claims, checked on its own study (no placement: fast).
+TEST(Seed000Claims, WhatTheMapsAndTheProfileShow) {
+  Study st = load_study("seed000");
+  st.has_placement = false;
+  const StudyResults r = run_study(st);
+  const auto& m = r.maps;
+  auto count = [](const std::vector<Cell>& v, Cell c) { return int(std::count(v.begin(), v.end(), c)); };
+  const int reachable = m.grid.cells() - count(m.some_psi, Cell::OutsideWorkspace);
+  // Claim: "for 140° < ψ < 220° every point of the map is feasible". Does
+  // not hold: with exact joint limits no cell is feasible for the whole band
+  // in the seed's configuration; some ψ works at about half of the cells.
+  EXPECT_EQ(count(m.band[0], Cell::Feasible), 0);
+  EXPECT_GT(count(m.some_psi, Cell::Feasible), reachable / 3);
+  // Claim: "the maps are symmetric in ψ" (±ψ give the same map): holds
+  // approximately only — the path is symmetric in y, the orientation not.
+  for (size_t k = 0; k + 1 < m.psi.size(); k += 2) {
+    const int a = count(m.at_psi[k], Cell::Feasible), b = count(m.at_psi[k + 1], Cell::Feasible);
+    EXPECT_LE(std::abs(a - b), std::max(a, b) / 4 + 5) << "psi pair " << k;
+  }
+  // The seed's sphere-shell workspace (eq. (94), on the flange) and the
+  // exact wrist reach disagree on thousands of cells.
+  EXPECT_GT(m.shell_reach_disagreements, 1000);
+  // x = 0.5, z = 0.3 (figs. 26–30): at the middle of the path the wrist
+  // centre is 0.376 m from the shoulder and |q4| = 123.9° > 120°.
+  EXPECT_FALSE(r.profile.plan.found);
+  EXPECT_FALSE(r.profile.optimum[18].feasible);
+  const SwivelForms mid = swivel_forms(st.robot, r.profile.path.poses[18]);
+  EXPECT_GT(std::abs(mid.elbow[0].q4), st.robot.upper_rad[3]);
+}
