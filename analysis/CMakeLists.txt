@@ -11,6 +11,7 @@ add_library(swivel_analysis
   indices.cpp
   arcs.cpp
   sweep.cpp
+  sweep_figures.cpp
   path.cpp
   parallel.cpp
   metric.cpp

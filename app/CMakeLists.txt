@@ -6,6 +6,7 @@ add_executable(swivel
   cmd_stiffness.cpp
   cmd_manip.cpp
   cmd_arcs.cpp
+  cmd_sweep.cpp
   cmd_study.cpp
   output_file.cpp
   progress.cpp

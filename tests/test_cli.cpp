@@ -192,3 +192,32 @@ TEST(CliArcs, JointGroupsAndDegrees) {
   const auto table = run_swivel("arcs --position 0.5,-0.175,0.3 --rotation 0,0,1,1,0,0,0,1,0 --joints 4");
   EXPECT_NE(table.out.find("union"), std::string::npos);
 }
+
+TEST(CliSweep, CsvRowsAndJsonAgreeWithTheLibrary) {
+  const auto r = run_swivel("sweep --position -0.1,-0.1,0.8 --rpy 1.5707963267948966,0,0 --samples 36");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(test::line_count(r.out), 1 + 36 * 8);
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
+            "psi,gc,q1,q2,q3,q4,q5,q6,q7,within_limits,k_xx,k_u,yoshikawa,c_G,c_M,c_TOT,branch_break");
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  const auto j = run_swivel("sweep --position -0.1,-0.1,0.8 --rpy 1.5707963267948966,0,0 --samples 36 --gc 3 --json");
+  ASSERT_EQ(j.code, 0) << j.err;
+  const json js = json::parse(j.out);
+  ASSERT_EQ(js["psi"].size(), 36u);
+  ASSERT_EQ(js["gc"].size(), 1u);
+  const Robot robot = load_robot("iiwa7");
+  const Pose pose{rotation_from_rpy({kPi / 2, 0, 0}), {-0.1, -0.1, 0.8}};
+  for (int k = 0; k < 36; k += 7) {
+    const IkSolution s = *solve_ik(robot, pose, js["psi"][k].get<double>(), 3);
+    for (int i = 0; i < 7; ++i) EXPECT_NEAR(js["gc"][0]["q"][k][i].get<double>(), s.q[i], 1e-12);
+    EXPECT_EQ(js["gc"][0]["within_limits"][k].get<bool>(), s.within_limits);
+    // Indices are 0 outside the limits, in [0, 1] inside.
+    const double cg = js["gc"][0]["c_G"][k].get<double>();
+    EXPECT_TRUE(s.within_limits ? (cg >= 0 && cg <= 1) : cg == 0.0);
+  }
+  // q4 is constant in ψ (seed 001 fig. 2.22).
+  for (int k = 1; k < 36; ++k) EXPECT_EQ(js["gc"][0]["q"][k][3], js["gc"][0]["q"][0][3]);
+  const auto bad = run_swivel("sweep --position -0.1,-0.1,0.8 --rpy 1.57,0,0 --samples 1");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "--samples: 1 is out of range (allowed: 2..1000000)\n");
+}
