@@ -27,20 +27,6 @@ double triangle_angle(double a, double b, double c) {
   return 2.0 * std::atan2(std::sqrt(one_minus), std::sqrt(one_plus));
 }
 
-// Rotation of DH link i (0-based) of kinematics.cpp: Rz(θ)·Rx(α).
-Mat3 dh_rotation(int i, double theta) {
-  static constexpr int alpha_sign[7] = {-1, +1, +1, -1, -1, +1, 0};
-  const double c = std::cos(theta), s = std::sin(theta);
-  Mat3 Rz;
-  Rz << c, -s, 0, s, c, 0, 0, 0, 1;
-  Mat3 Rx = Mat3::Identity();
-  if (alpha_sign[i] != 0) {
-    const double sa = alpha_sign[i];
-    Rx << 1, 0, 0, 0, 0, -sa, 0, sa, 0;
-  }
-  return Rz * Rx;
-}
-
 // Signed angle from a to b about the unit axis u (a, b ⊥ u).
 inline double angle_about(const Vec3& a, const Vec3& b, const Vec3& u) {
   return std::atan2(a.cross(b).dot(u), a.dot(b));
@@ -63,25 +49,11 @@ Vec3 seed001_normal(const Vec3& u, bool& defined) {
   return (-Vec3::UnitZ()).cross(u).normalized();
 }
 
-struct Reference {
-  Mat3 R03;  // ⁰R₃° of the virtual θ3 = 0 arm
-  bool defined;
-};
-
-// Shimizu's reference arm for elbow sign e (Faria et al. 2018).
-Reference shimizu_reference(const Robot& robot, const Vec3& x_sw, double L, int e) {
-  Reference ref{Mat3::Identity(), true};
-  const double rxy = std::hypot(x_sw.x(), x_sw.y());
-  double q1 = 0.0;
-  if (rxy > 1e-12 * L)
-    q1 = std::atan2(x_sw.y(), x_sw.x());
-  else
-    ref.defined = false;  // W on the base axis: q1° = 0 by convention
-  const double dse = robot.d_se_m, dew = robot.d_ew_m;
-  const double phi = triangle_angle(dse, L, dew);  // shoulder angle of the S–E–W triangle
-  const double q2 = std::atan2(rxy, x_sw.z()) + e * phi;
-  ref.R03 = dh_rotation(0, q1) * dh_rotation(1, q2) * dh_rotation(2, 0.0);
-  return ref;
+// Rz(θ)·Rx(−90°) from cos θ, sin θ: the DH rotation of links 1 and 4.
+inline Mat3 rz_rx_minus90(double c, double s) {
+  Mat3 m;
+  m << c, 0, -s, s, 0, c, 0, -1, 0;
+  return m;
 }
 
 }  // namespace
@@ -107,9 +79,27 @@ SwivelForms swivel_forms(const Robot& robot, const Pose& flange, PsiReference ps
   // |q4| = π − (the triangle's angle at E); the q4 ≥ 0 branch first.
   const double q4_abs = kPi - triangle_angle(dse, dew, L);
 
+  const double c4 = std::cos(q4_abs), s4 = std::sin(q4_abs);
+
+  // Shimizu's reference arm (Faria et al. 2018): q1° = atan2(x_sw,y, x_sw,x)
+  // (0 with W on the base axis), q2° = atan2(r, x_sw,z) + e·φ, q3° = 0, with
+  // φ the shoulder angle of the S–E–W triangle. In the DH frames,
+  // ⁰R₃° = Rz(q1°)Rx(−90°) · Rz(q2°)Rx(90°) · Rx(90°); the sines and cosines
+  // come from the angle sum, without trigonometry per elbow.
+  const double rxy = std::hypot(x_sw.x(), x_sw.y());
+  const bool axis_defined = rxy > 1e-12 * L;
+  const double c1 = axis_defined ? x_sw.x() / rxy : 1.0, s1 = axis_defined ? x_sw.y() / rxy : 0.0;
+  const Mat3 R01 = rz_rx_minus90(c1, s1);
+  const double ca = x_sw.z() / L, sa = rxy / L;  // α = atan2(r, z)
+  const double phi = triangle_angle(dse, L, dew);
+  const double cphi = std::cos(phi), sphi = std::sin(phi);
+
   const Mat3 ux = skew(f.u_sw);
   const Mat3 ux2 = ux * ux;
-  const Mat3 uu = f.u_sw * f.u_sw.transpose();
+  // Shared by both elbows: A_w = −Mᵀ[u×]R, B_w = −Mᵀ[u×]²R, C_w = Mᵀuuᵀ R
+  // with M = ⁰R₃°·³R₄ (seed 000 eqs. (61)–(63) with A_sᵀ = −⁰R₃°ᵀ[u×]).
+  const Mat3 uxR = ux * flange.R, ux2R = ux2 * flange.R;
+  const Mat3 uuR = flange.R + ux2R;  // u uᵀ = I + [u×]²
   bool seed_defined = true;
   const Vec3 n_seed = psi_ref == PsiReference::Seed001 ? seed001_normal(f.u_sw, seed_defined) : Vec3::Zero();
 
@@ -117,21 +107,24 @@ SwivelForms swivel_forms(const Robot& robot, const Pose& flange, PsiReference ps
     const int e = k == 0 ? 1 : -1;
     auto& el = f.elbow[k];
     el.q4 = e * q4_abs;
-    const Reference ref = shimizu_reference(robot, x_sw, L, e);
-    el.As = ux * ref.R03;
-    el.Bs = -ux2 * ref.R03;
-    el.Cs = uu * ref.R03;
-    const Mat3 R34t = dh_rotation(3, el.q4).transpose();
-    el.Aw = R34t * el.As.transpose() * flange.R;
-    el.Bw = R34t * el.Bs.transpose() * flange.R;
-    el.Cw = R34t * el.Cs.transpose() * flange.R;
+    const double c2 = ca * cphi - e * sa * sphi, s2 = sa * cphi + e * ca * sphi;  // q2° = α + e·φ
+    Mat3 M2;  // Rz(q2°)Rx(90°)·Rx(90°) = Rz(q2°)·diag(1, −1, −1)
+    M2 << c2, s2, 0, s2, -c2, 0, 0, 0, -1;
+    const Mat3 R03o = R01 * M2;
+    el.As = ux * R03o;
+    el.Bs = -ux2 * R03o;
+    el.Cs = R03o - el.Bs;  // u uᵀ R03° = R03° + [u×]² R03°
+    const Mat3 Mt = (R03o * rz_rx_minus90(c4, e * s4)).transpose();
+    el.Aw = -Mt * uxR;
+    el.Bw = -Mt * ux2R;
+    el.Cw = Mt * uuR;
     if (psi_ref == PsiReference::Shimizu) {
       el.psi_offset = 0.0;
-      f.reference_defined = f.reference_defined && ref.defined;
+      f.reference_defined = axis_defined;
     } else {
       // (E−S)×(W−S) = d_se·d_ew·sin(q4)·z₃, so the arm-plane normal of the
       // Shimizu reference is e·z₃°; its angle from n* is the offset.
-      el.psi_offset = angle_about(n_seed, e * ref.R03.col(2), f.u_sw);
+      el.psi_offset = angle_about(n_seed, e * R03o.col(2), f.u_sw);
       f.reference_defined = seed_defined;
     }
   }
@@ -144,6 +137,7 @@ namespace {
 // wrist = +1 branch; the other branches flip signs (Faria et al. 2018).
 struct Branch {
   double q1, q2, q3, q5, q6, q7;
+  double s2, s6;  // |sin q2|, |sin q6|
 };
 
 // ZYZ Euler angles of M = Rz(a)·Ry(b)·Rz(c), b ∈ [0, π]. The iiwa's
@@ -156,23 +150,27 @@ struct Branch {
 //   M00 − M11 = (cos b − 1) cos(a − c),  M10 + M01 = (cos b − 1) sin(a − c),
 // so no precision is lost as sin b → 0. At sin b = 0 only that sum
 // (difference) is defined: c = 0 by convention.
-void zyz_angles(const Mat3& M, double& a, double& b, double& c) {
+// Returns sin b (≥ 0).
+double zyz_angles(const Mat3& M, double& a, double& b, double& c) {
   const double sb = std::hypot(M(0, 2), M(1, 2));
   b = std::atan2(sb, M(2, 2));
   const bool near_zero = M(2, 2) >= 0;
-  const double sum = std::atan2(M(1, 0) - M(0, 1), M(0, 0) + M(1, 1));
-  const double diff = std::atan2(-(M(1, 0) + M(0, 1)), -(M(0, 0) - M(1, 1)));
+  // Only the well-conditioned one of the sum and the difference is needed.
+  const double sum_or_diff = near_zero ? std::atan2(M(1, 0) - M(0, 1), M(0, 0) + M(1, 1))
+                                       : std::atan2(-(M(1, 0) + M(0, 1)), -(M(0, 0) - M(1, 1)));
   if (sb > kCoupledTol) {
     a = std::atan2(M(1, 2), M(0, 2));
-    c = wrap_angle(near_zero ? sum - a : a - diff);
+    c = near_zero ? sum_or_diff - a : a - sum_or_diff;  // in (−2π, 2π): one step into [−π, π)
+    if (c >= kPi) c -= 2 * kPi;
+    else if (c < -kPi) c += 2 * kPi;
   } else {
-    a = near_zero ? sum : diff;
+    a = sum_or_diff;
     c = 0.0;
   }
+  return sb;
 }
 
-Branch evaluate(const SwivelForms::Elbow& el, double psi_shimizu) {
-  const double s = std::sin(psi_shimizu), c = std::cos(psi_shimizu);
+Branch evaluate(const SwivelForms::Elbow& el, double s, double c) {
   const Mat3 R03 = el.As * s + el.Bs * c + el.Cs;
   const Mat3 R47 = el.Aw * s + el.Bw * c + el.Cw;
   Branch b;
@@ -182,12 +180,13 @@ Branch evaluate(const SwivelForms::Elbow& el, double psi_shimizu) {
   M.col(0) = R03.col(0);
   M.col(1) = -R03.col(2);
   M.col(2) = R03.col(1);
-  zyz_angles(M, b.q1, b.q2, b.q3);
-  zyz_angles(R47, b.q5, b.q6, b.q7);
+  b.s2 = zyz_angles(M, b.q1, b.q2, b.q3);
+  b.s6 = zyz_angles(R47, b.q5, b.q6, b.q7);
   return b;
 }
 
 IkSolution assemble(const Robot& robot, const Branch& b, double q4, int gc) {
+  // |sin q4| is fixed per elbow; |sin q2|, |sin q6| come from the branch.
   IkSolution sol;
   sol.gc = gc;
   const bool arm_neg = gc & 1, wrist_neg = gc & 4;
@@ -196,7 +195,7 @@ IkSolution assemble(const Robot& robot, const Branch& b, double q4, int gc) {
   sol.q << (arm_neg ? flip(b.q1) : b.q1), (arm_neg ? -b.q2 : b.q2), (arm_neg ? flip(b.q3) : b.q3), q4,
       (wrist_neg ? flip(b.q5) : b.q5), (wrist_neg ? -b.q6 : b.q6), (wrist_neg ? flip(b.q7) : b.q7);
   sol.within_limits = within_limits(robot, sol.q);
-  sol.singular = is_singular(sol.q);
+  sol.singular = b.s2 < kSingularTol || b.s6 < kSingularTol || std::abs(std::sin(q4)) < kSingularTol;
   return sol;
 }
 
@@ -204,14 +203,20 @@ IkSolution assemble(const Robot& robot, const Branch& b, double q4, int gc) {
 
 IkSolution joints_at(const Robot& robot, const SwivelForms& forms, double psi, int gc) {
   const auto& el = forms.for_gc(gc);
-  return assemble(robot, evaluate(el, psi - el.psi_offset), el.q4, gc);
+  const double p = psi - el.psi_offset;
+  return assemble(robot, evaluate(el, std::sin(p), std::cos(p)), el.q4, gc);
 }
 
 std::array<IkSolution, 8> joints_at_all(const Robot& robot, const SwivelForms& forms, double psi) {
   std::array<IkSolution, 8> out;
+  // One sin/cos of ψ when both elbows share the reference (always for Shimizu's).
+  const double p0 = psi - forms.elbow[0].psi_offset;
+  const double s0 = std::sin(p0), c0 = std::cos(p0);
   for (int k = 0; k < 2; ++k) {
     const auto& el = forms.elbow[k];
-    const Branch b = evaluate(el, psi - el.psi_offset);
+    const double p = psi - el.psi_offset;
+    const bool same = el.psi_offset == forms.elbow[0].psi_offset;
+    const Branch b = evaluate(el, same ? s0 : std::sin(p), same ? c0 : std::cos(p));
     for (int gc : {0, 1, 4, 5}) {
       const int g = gc | (k << 1);
       out[g] = assemble(robot, b, el.q4, g);
