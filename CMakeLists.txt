@@ -26,6 +26,9 @@ find_package(CLI11 REQUIRED)
 set(SWIVEL_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
 
 add_subdirectory(analysis)
+add_subdirectory(meshes)
+add_subdirectory(render)
+add_subdirectory(reports)
 add_subdirectory(app)
 
 if(SWIVEL_BUILD_TESTS)

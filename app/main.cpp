@@ -19,9 +19,11 @@ int main(int argc, char** argv) {
   swivel::cli::add_ik_command(app, action);
   swivel::cli::add_stiffness_command(app, action);
   swivel::cli::add_manip_command(app, action);
+  swivel::cli::add_render_command(app, action);
   swivel::cli::add_arcs_command(app, action);
   swivel::cli::add_sweep_command(app, action);
   swivel::cli::add_study_command(app, action);
+  swivel::cli::add_report_command(app, action);
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;
     bool known = false;

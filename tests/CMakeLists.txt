@@ -19,8 +19,16 @@ add_executable(swivel_tests
   test_manipulability.cpp
   test_indices.cpp
   test_cli_analysis.cpp
+  test_meshes.cpp
+  test_render.cpp
+  test_render_snapshots.cpp
+  test_render_cli.cpp
+  test_charts.cpp
+  test_charts_snapshots.cpp
+  test_report.cpp
 )
-target_link_libraries(swivel_tests PRIVATE swivel_test_support GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(swivel_tests PRIVATE swivel_test_support swivel_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(swivel_tests PRIVATE swivel_reports)
 add_dependencies(swivel_tests swivel)
 include(GoogleTest)
 gtest_discover_tests(swivel_tests DISCOVERY_TIMEOUT 60)

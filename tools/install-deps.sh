@@ -6,6 +6,9 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
+  libassimp-dev libembree-dev libosmesa6-dev libpng-dev
+  libcairo2-dev fonts-dejavu-core poppler-utils
+  libimgui-dev libglfw3-dev xvfb xauth libgl1-mesa-dri
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,243 @@
+// render/: PNG files, the overlay data from fk/ik, the scene builder and
+// camera, Embree's determinism across thread counts, GL against Embree.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "analysis/input_error.hpp"
+#include "analysis/robot_file.hpp"
+#include "meshes/builtin_iiwa.hpp"
+#include "meshes/primitives.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_builder.hpp"
+#include "render/shading.hpp"
+#include "tests/test_support.hpp"
+
+using namespace swivel;
+namespace fs = std::filesystem;
+
+namespace {
+
+const Joints kPaperQ = (Joints() << 0, 0.5, 0, -1.2, 0, 0.8, 0).finished();
+
+// A small test scene: a sphere on a floor, lit with shadows, seen at an angle.
+Scene sphere_scene() {
+  Scene s;
+  Material m;
+  m.color = palette::kuka_orange;
+  s.instances.push_back({std::make_shared<const TriangleMesh>(sphere(Vec3(0, 0, 0.3), 0.25, 48, 24)),
+                         Eigen::Affine3f::Identity(), m});
+  Material glass;
+  glass.color = palette::manipulability;
+  glass.opacity = 0.35f;
+  glass.casts_shadow = false;
+  s.instances.push_back({std::make_shared<const TriangleMesh>(sphere(Vec3(0.3, -0.3, 0.35), 0.15, 32, 16)),
+                         Eigen::Affine3f::Identity(), glass});
+  Material floor;
+  floor.color = Vec3f(0.82f, 0.83f, 0.84f);
+  floor.grid_spacing_m = 0.1f;
+  floor.grid_line_m = 0.004f;
+  floor.casts_shadow = false;
+  floor.fade_start_m = 0.8f;
+  floor.fade_end_m = 1.6f;
+  s.instances.push_back({std::make_shared<const TriangleMesh>(floor_quad(2.0)), Eigen::Affine3f::Identity(), floor});
+  CameraSpec spec;
+  spec.distance_m = 2.2;
+  s.camera = orbit_camera(s.instances[0].mesh->bounds(), spec, 4.0 / 3.0);
+  s.lights = studio_lights(spec);
+  return s;
+}
+
+std::unique_ptr<Renderer> gl_or_null(std::string& why) {
+  try {
+    return make_osmesa_renderer();
+  } catch (const std::exception& e) {
+    why = e.what();
+    return nullptr;
+  }
+}
+
+}  // namespace
+
+TEST(Png, RoundTripsAndNeverLeavesAPartialFile) {
+  Image img(7, 5);
+  for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<uint8_t>(i * 37);
+  const fs::path dir = fs::temp_directory_path() / "swivel_png_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "a.png").string();
+  write_png(path, img);
+  const Image back = read_png(path);
+  EXPECT_EQ(back.width, 7);
+  EXPECT_EQ(back.height, 5);
+  EXPECT_EQ(back.rgb, img.rgb);
+  EXPECT_TRUE(std::isinf(compare_images(img, back, 0).psnr_db));
+  // Overwriting goes through a temporary file: nothing else is left behind.
+  write_png(path, img);
+  size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  EXPECT_EQ(files, 1u);
+  EXPECT_THROW(write_png((dir / "no" / "such" / "b.png").string(), img), std::runtime_error);
+  EXPECT_FALSE(fs::exists(dir / "no"));
+  EXPECT_THROW(read_png((dir / "missing.png").string()), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+TEST(Png, CompareImagesCountsPixelsOverTheThreshold) {
+  Image a(10, 10), b(10, 10);
+  b.at(3, 4)[1] = 50;
+  const ImageDiff d = compare_images(a, b, 24);
+  EXPECT_DOUBLE_EQ(d.fraction_over, 0.01);
+  EXPECT_EQ(d.max_abs, 50);
+  EXPECT_GT(d.psnr_db, 30);
+  EXPECT_EQ(d.diff.at(3, 4)[1], 200);
+  EXPECT_EQ(compare_images(a, Image(10, 11), 24).fraction_over, 1.0);
+}
+
+TEST(OverlayData, ElbowCircleCarriesTheElbowForEveryPsi) {
+  for (const char* name : {"iiwa7", "iiwa14"}) {
+    const Robot robot = load_robot(name);
+    std::mt19937_64 rng(11);
+    for (int k = 0; k < 200; ++k) {
+      const Joints q = test::random_q_within(robot, rng, 0.1);
+      if (std::abs(std::sin(q[3])) < 0.05) continue;
+      const OverlayData o = overlay_from_kinematics(robot, q);
+      ASSERT_TRUE(o.elbow_circle);
+      const ElbowCircle& c = *o.elbow_circle;
+      // The drawn elbow is the circle's point at the arm's ψ …
+      EXPECT_LT((c.point(c.psi) - o.elbow).norm(), 1e-9);
+      EXPECT_NEAR(c.normal.dot(o.wrist - o.shoulder), (o.wrist - o.shoulder).norm(), 1e-12);
+      // … and every ψ's elbow of the same configuration lies where the circle says.
+      const SwivelForms forms = swivel_forms(robot, o.flange);
+      const int gc = swivel_state(robot, q).gc;
+      for (double psi : {-3.0, -1.0, 0.0, 0.7, 2.5}) {
+        const Joints qp = joints_at(robot, forms, psi, gc).q;
+        EXPECT_LT((fk(robot, qp).elbow - c.point(psi)).norm(), 1e-9) << name << " psi " << psi;
+      }
+    }
+  }
+}
+
+TEST(OverlayData, StretchedArmHasNoCircleAndArcsComeFromTheAnalysis) {
+  const Robot robot = load_robot("iiwa7");
+  Joints q = Joints::Zero();
+  q[1] = 0.3;
+  EXPECT_FALSE(overlay_from_kinematics(robot, q).elbow_circle);
+  const OverlayData o = overlay_from_kinematics(robot, kPaperQ);
+  const auto bands = feasible_arc_bands(robot, swivel_forms(robot, o.flange), swivel_state(robot, kPaperQ).gc);
+  ASSERT_EQ(bands.size(), 1u);
+  EXPECT_TRUE(contains(bands[0].feasible, o.elbow_circle->psi));  // the arm at q is within its limits
+  EXPECT_LT((bands[0].zero_dir - o.elbow_circle->zero_dir).norm(), 1e-12);
+}
+
+TEST(SceneBuilder, OverlaysParseAndBadWordsAreInputErrors) {
+  const OverlaySet all = parse_overlays("all");
+  EXPECT_TRUE(all.elbow && all.arcs && all.ellipsoid && all.stiffness && all.path && all.axes && all.floor);
+  EXPECT_FALSE(all.plate);
+  const OverlaySet two = parse_overlays("floor,plate");
+  EXPECT_TRUE(two.floor && two.plate && !two.elbow);
+  EXPECT_FALSE(parse_overlays("none").floor);
+  try {
+    parse_overlays("elbow,clouds");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--overlays: unknown overlay 'clouds' (allowed: elbow, arcs, ellipsoid, stiffness, path, axes, floor, plate, all, none)");
+  }
+}
+
+TEST(SceneBuilder, RobotInstancesFollowFkAndTheCameraSeesEverything) {
+  const Robot robot = load_robot("iiwa7");
+  const RobotVisual v = builtin_iiwa_visual(robot, {0.008});
+  SceneOptions opt;
+  opt.overlays = parse_overlays("all,plate");
+  OverlayData o = overlay_from_kinematics(robot, kPaperQ);
+  o.manipulability = EllipsoidOverlay{o.wrist, Mat3::Identity() * 0.5};
+  o.path = PathOverlay{{Vec3(0.5, -0.2, 0.3), Vec3(0.5, 0.2, 0.3)}, {Pose{}}};
+  const Scene s = build_scene(v, robot, kPaperQ, o, opt);
+  ASSERT_GT(s.instances.size(), v.parts.size());
+  const ArmFrames a = fk(robot, kPaperQ);
+  for (size_t i = 0; i < v.parts.size(); ++i) {
+    EXPECT_EQ(s.instances[i].mesh, v.parts[i].mesh);  // shared, not copied
+    const Pose T = v.part_pose(i, a);
+    EXPECT_LT((s.instances[i].transform.translation().cast<double>() - T.p).norm(), 1e-6);
+  }
+  // Every vertex but the floor's projects into the image.
+  const CameraBasis cb = camera_basis(s.camera, 160, 90);
+  for (const auto& in : s.instances) {
+    if (in.material.fade_end_m > 0) continue;
+    for (const auto& p : in.mesh->positions) {
+      const Eigen::Vector3f d = in.transform * p - cb.eye;
+      const float z = d.dot(cb.forward);
+      ASSERT_GT(z, 0);
+      EXPECT_LE(std::abs(d.dot(cb.right) / z), cb.tan_half_fov * cb.aspect * 1.0001f);
+      EXPECT_LE(std::abs(d.dot(cb.up) / z), cb.tan_half_fov * 1.0001f);
+    }
+  }
+}
+
+TEST(Embree, SameImageWhateverTheThreadCount) {
+  auto r = make_embree_renderer();
+  const Scene s = sphere_scene();
+  RenderSettings rs;
+  rs.width = 96;
+  rs.height = 72;
+  rs.threads = 1;
+  const Image one = r->render(s, rs);
+  for (int t : {2, 3, 8}) {
+    rs.threads = t;
+    EXPECT_EQ(r->render(s, rs).rgb, one.rgb) << t << " threads";
+  }
+  // A fresh renderer (new device and BVHs) draws the same image too.
+  EXPECT_EQ(make_embree_renderer()->render(s, rs).rgb, one.rgb);
+}
+
+TEST(Embree, ShadowsAndTransparencyShowWhereTheyShould) {
+  auto r = make_embree_renderer();
+  Scene s = sphere_scene();
+  RenderSettings rs;
+  rs.width = 120;
+  rs.height = 90;
+  const Image lit = r->render(s, rs);
+  rs.shadows = false;
+  rs.ambient_occlusion = false;
+  const Image flat = r->render(s, rs);
+  // The shadow darkens some floor pixels by a lot; nothing gets brighter by much.
+  size_t darker = 0;
+  for (size_t i = 0; i < lit.rgb.size(); ++i) darker += lit.rgb[i] + 40 < flat.rgb[i];
+  EXPECT_GT(darker, 60u);
+  // The translucent sphere lets the floor through: its centre pixel is not its own colour.
+  s.instances[1].material.opacity = 1.0f;
+  rs.shadows = true;
+  const Image opaque = r->render(s, rs);
+  EXPECT_GT(compare_images(lit, opaque, 24).fraction_over, 0.005);
+}
+
+TEST(Gl, DrawsTheSameSceneAsEmbree) {
+  std::string why;
+  auto gl = gl_or_null(why);
+  if (!gl) GTEST_SKIP() << "OpenGL through OSMesa unavailable: " << why;
+  const Scene s = sphere_scene();
+  RenderSettings rs;
+  rs.width = 128;
+  rs.height = 96;
+  rs.ambient_occlusion = false;
+  const Image a = gl->render(s, rs);
+  const Image b = make_embree_renderer()->render(s, rs);
+  const ImageDiff d = compare_images(a, b, 40);
+  // Same camera, lights and shading: only edges, shadow filtering and the
+  // translucent sphere's blending differ.
+  EXPECT_GT(d.psnr_db, 26.0);
+  EXPECT_LT(d.fraction_over, 0.02);
+  if (HasFailure()) {
+    write_png("gl_vs_embree.gl.png", a);
+    write_png("gl_vs_embree.embree.png", b);
+    write_png("gl_vs_embree.diff.png", d.diff);
+  }
+  // Size changes and repeated frames work on one context.
+  rs.width = 64;
+  rs.height = 40;
+  EXPECT_EQ(gl->render(s, rs).width, 64);
+  EXPECT_EQ(gl->render(s, rs).rgb, gl->render(s, rs).rgb);
+}
