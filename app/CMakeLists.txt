@@ -1,3 +1,4 @@
+add_subdirectory(gui)
 add_executable(swivel
   main.cpp
   cli_common.cpp
@@ -10,9 +11,11 @@ add_executable(swivel
   cmd_sweep.cpp
   cmd_study.cpp
   cmd_report.cpp
+  cmd_gui.cpp
   output_file.cpp
   progress.cpp
 )
 target_link_libraries(swivel PRIVATE swivel_analysis swivel_render CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(swivel PRIVATE swivel_reports)
 target_compile_definitions(swivel PRIVATE SWIVEL_VERSION="${PROJECT_VERSION}")
+target_link_libraries(swivel PRIVATE swivel_gui)

@@ -17,5 +17,6 @@ void add_arcs_command(CLI::App& app, Action& action);
 void add_sweep_command(CLI::App& app, Action& action);
 void add_study_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
+void add_gui_command(CLI::App& app, Action& action);
 
 }  // namespace swivel::cli

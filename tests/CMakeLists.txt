@@ -26,9 +26,12 @@ add_executable(swivel_tests
   test_charts.cpp
   test_charts_snapshots.cpp
   test_report.cpp
+  test_gui.cpp
+  test_gui_window.cpp
 )
 target_link_libraries(swivel_tests PRIVATE swivel_test_support swivel_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_link_libraries(swivel_tests PRIVATE swivel_reports)
+target_link_libraries(swivel_tests PRIVATE swivel_gui_state)
 add_dependencies(swivel_tests swivel)
 include(GoogleTest)
 gtest_discover_tests(swivel_tests DISCOVERY_TIMEOUT 60)

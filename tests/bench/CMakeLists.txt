@@ -19,9 +19,11 @@ add_executable(swivel_bench
   bench_study.cpp
   bench_analysis.cpp
   bench_render.cpp
+  bench_gui.cpp
 )
 target_include_directories(swivel_bench PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(swivel_bench PRIVATE
   swivel_analysis benchmark::benchmark tinyxml2::tinyxml2 ${OROCOS_KDL_LIBRARY})
 target_compile_definitions(swivel_bench PRIVATE SWIVEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(swivel_bench PRIVATE swivel_render)
+target_link_libraries(swivel_bench PRIVATE swivel_gui_state)

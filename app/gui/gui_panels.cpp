@@ -1,0 +1,415 @@
+#include "app/gui/gui_panels.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/metric.hpp"
+
+namespace swivel::gui {
+namespace {
+
+constexpr ImU32 kFeasible = IM_COL32(33, 158, 77, 255);     // meshes/mesh.hpp palette::feasible
+constexpr ImU32 kInfeasible = IM_COL32(214, 38, 41, 255);   // palette::infeasible
+constexpr ImU32 kMarker = IM_COL32(20, 20, 20, 255);
+const ImVec4 kGreenText(0.35f, 0.85f, 0.45f, 1.0f);
+const ImVec4 kRedText(1.0f, 0.40f, 0.40f, 1.0f);
+
+float x_of_psi(double psi, float x0, float w) { return x0 + static_cast<float>((psi + kPi) / (2 * kPi)) * w; }
+
+// A horizontal band over [-π, π]: red, green where `feasible`, the current ψ marked.
+void arc_band(const IntervalSet& feasible, double psi, float height, bool mark) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const float w = ImGui::GetContentRegionAvail().x;
+  dl->AddRectFilled(p, ImVec2(p.x + w, p.y + height), kInfeasible);
+  for (const Interval& iv : feasible)
+    dl->AddRectFilled(ImVec2(x_of_psi(iv.lo, p.x, w), p.y), ImVec2(x_of_psi(iv.hi, p.x, w), p.y + height), kFeasible);
+  if (mark) {
+    const float x = x_of_psi(psi, p.x, w);
+    dl->AddLine(ImVec2(x, p.y - 2), ImVec2(x, p.y + height + 2), kMarker, 2.5f);
+  }
+  ImGui::Dummy(ImVec2(w, height));
+}
+
+// A line chart with axes labels: y against x, broken where !valid or at
+// `breaks`; `marker_x` drawn as a vertical line; optional background bands.
+struct Chart {
+  const std::vector<double>* x = nullptr;
+  const std::vector<double>* y = nullptr;
+  const std::vector<bool>* valid = nullptr;   // per sample; invalid samples are not drawn
+  const std::vector<bool>* breaks = nullptr;  // sample k: do not join k−1 and k
+  double x_lo = 0, x_hi = 1;
+  double marker_x = NAN;
+  const char* x_label = "";
+  const char* y_label = "";
+  const IntervalSet* feasible = nullptr;      // shaded green/red under the line (x is ψ)
+  bool x_degrees = false;                     // ticks every 90° of a ψ axis
+};
+
+void draw_chart(const Chart& c, ImVec2 size) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  const float left = 68, bottom = 30, top = 6, right = 10;
+  const ImVec2 a(p0.x + left, p0.y + top), b(p0.x + size.x - right, p0.y + size.y - bottom);
+  dl->AddRectFilled(a, b, IM_COL32(250, 250, 252, 255));
+  const double span = c.x_hi - c.x_lo;
+  auto X = [&](double x) { return a.x + static_cast<float>((x - c.x_lo) / span) * (b.x - a.x); };
+  if (c.feasible) {
+    for (const Interval& iv : complement(*c.feasible))
+      dl->AddRectFilled(ImVec2(X(iv.lo), a.y), ImVec2(X(iv.hi), b.y), IM_COL32(214, 38, 41, 38));
+    for (const Interval& iv : *c.feasible)
+      dl->AddRectFilled(ImVec2(X(iv.lo), a.y), ImVec2(X(iv.hi), b.y), IM_COL32(33, 158, 77, 45));
+  }
+  double lo = INFINITY, hi = -INFINITY;
+  const size_t n = c.x && c.y ? std::min(c.x->size(), c.y->size()) : 0;
+  for (size_t k = 0; k < n; ++k) {
+    if (c.valid && !(*c.valid)[k]) continue;
+    const double v = (*c.y)[k];
+    if (!std::isfinite(v)) continue;
+    lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  if (!(hi >= lo)) lo = 0, hi = 1;
+  if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5, hi += 0.5;
+  const double pad = 0.05 * (hi - lo);
+  lo -= pad, hi += pad;
+  auto Y = [&](double v) { return b.y - static_cast<float>((v - lo) / (hi - lo)) * (b.y - a.y); };
+  const ImU32 grid = IM_COL32(200, 202, 208, 255), text = ImGui::GetColorU32(ImGuiCol_Text);
+  char buf[64];
+  for (int i = 0; i <= 4; ++i) {  // y ticks
+    const double v = lo + (hi - lo) * i / 4;
+    const float y = Y(v);
+    dl->AddLine(ImVec2(a.x, y), ImVec2(b.x, y), grid);
+    std::snprintf(buf, sizeof buf, std::abs(v) >= 1e4 ? "%.2e" : "%.3g", v);
+    dl->AddText(ImVec2(p0.x + 2, y - 7), text, buf);
+  }
+  const int xt = 4;
+  for (int i = 0; i <= xt; ++i) {  // x ticks
+    const double v = c.x_lo + span * i / xt;
+    const float x = X(v);
+    dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), grid);
+    if (c.x_degrees)
+      std::snprintf(buf, sizeof buf, "%.0f", v * 180 / kPi);
+    else
+      std::snprintf(buf, sizeof buf, "%.3g", v);
+    dl->AddText(ImVec2(x - ImGui::CalcTextSize(buf).x / 2, b.y + 2), text, buf);
+  }
+  dl->AddText(ImVec2((a.x + b.x) / 2 - ImGui::CalcTextSize(c.x_label).x / 2, b.y + 15), text, c.x_label);
+  dl->AddText(ImVec2(a.x + 4, a.y + 2), IM_COL32(60, 60, 70, 255), c.y_label);
+  dl->AddRect(a, b, IM_COL32(120, 120, 130, 255));
+  dl->PushClipRect(a, b, true);
+  bool pen = false;
+  ImVec2 last;
+  for (size_t k = 0; k < n; ++k) {
+    const double v = (*c.y)[k];
+    const bool ok = (!c.valid || (*c.valid)[k]) && std::isfinite(v);
+    if (!ok) {
+      pen = false;
+      continue;
+    }
+    const ImVec2 pt(X((*c.x)[k]), Y(v));
+    if (pen && !(c.breaks && (*c.breaks)[k])) dl->AddLine(last, pt, IM_COL32(31, 87, 180, 255), 2.0f);
+    last = pt;
+    pen = true;
+  }
+  if (std::isfinite(c.marker_x)) {
+    const float x = X(c.marker_x);
+    dl->AddLine(ImVec2(x, a.y), ImVec2(x, b.y), IM_COL32(230, 120, 0, 255), 2.0f);
+  }
+  dl->PopClipRect();
+  ImGui::Dummy(size);
+}
+
+bool slider_d(const char* label, double* v, double lo, double hi, const char* fmt) {
+  float f = static_cast<float>(*v);
+  const bool changed = ImGui::SliderFloat(label, &f, static_cast<float>(lo), static_cast<float>(hi), fmt);
+  if (changed) *v = f;
+  return changed;
+}
+
+bool angle_d(const char* label, double* v_rad, float lo_deg = -180, float hi_deg = 180) {
+  float f = static_cast<float>(*v_rad);
+  const bool changed = ImGui::SliderAngle(label, &f, lo_deg, hi_deg, "%.1f deg");
+  if (changed) *v_rad = f;
+  return changed;
+}
+
+void pose_panel(const GuiModel& m, GuiState& s) {
+  if (!ImGui::CollapsingHeader("Target pose", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const bool locked = s.follow_plan && m.profile;
+  if (locked) ImGui::TextDisabled("following the plan at path point %d", s.path_index);
+  ImGui::BeginDisabled(locked);
+  const char* axes[] = {"x [m]", "y [m]", "z [m]"};
+  for (int i = 0; i < 3; ++i) slider_d(axes[i], &s.position_m[i], i == 2 ? -0.4 : -0.9, i == 2 ? 1.3 : 0.9, "%.3f");
+  angle_d("roll", &s.rpy_rad[0]);
+  angle_d("pitch", &s.rpy_rad[1], -90, 90);
+  angle_d("yaw", &s.rpy_rad[2]);
+  ImGui::EndDisabled();
+}
+
+void psi_panel(const GuiModel& m, GuiState& s, const FrameData& f) {
+  if (!ImGui::CollapsingHeader("Swivel angle and configuration", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const PoseAnalysis& pa = *f.pose;
+  if (!pa.reachable) {
+    ImGui::TextColored(kRedText, "%s", pa.why.c_str());
+    return;
+  }
+  ImGui::BeginDisabled(s.follow_plan && m.profile);
+  angle_d("psi (swivel)", &s.psi);
+  ImGui::EndDisabled();
+  arc_band(pa.arcs.gc[s.gc].all, s.psi, 12, true);
+  ImGui::TextDisabled("feasible psi of gc %d: %.1f deg of 360", s.gc, measure(pa.arcs.gc[s.gc].all) * 180 / kPi);
+  ImGui::Text("Configuration gc = b2 + 2 b4 + 4 b6 (green: some feasible psi)");
+  for (int g = 0; g < 8; ++g) {
+    if (g % 4) ImGui::SameLine();
+    char label[32];
+    std::snprintf(label, sizeof label, "%d%s##gc%d", g, pa.feasible_any[g] ? "" : " x", g);
+    const ImVec4 col = pa.feasible_any[g] ? ImVec4(0.13f, 0.55f, 0.28f, 1) : ImVec4(0.55f, 0.16f, 0.16f, 1);
+    ImGui::PushStyleColor(ImGuiCol_Button, g == s.gc ? ImVec4(col.x + 0.2f, col.y + 0.2f, col.z + 0.2f, 1) : col);
+    ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, g == s.gc ? 2.0f : 0.0f);
+    ImGui::BeginDisabled(s.follow_plan && m.profile);
+    if (ImGui::Button(label, ImVec2(92, 0))) s.gc = g;
+    ImGui::EndDisabled();
+    ImGui::PopStyleVar();
+    ImGui::PopStyleColor();
+  }
+  for (int g = 0; g < 8; ++g) {  // every configuration's arcs, small
+    ImGui::Text("%d", g);
+    ImGui::SameLine();
+    ImGui::SetCursorPosY(ImGui::GetCursorPosY() + 3);
+    arc_band(pa.arcs.gc[g].all, s.psi, 6, g == s.gc);
+  }
+}
+
+void bar(const char* text, double fraction, ImU32 color) {
+  ImGui::PushStyleColor(ImGuiCol_PlotHistogram, color);
+  ImGui::ProgressBar(static_cast<float>(std::clamp(fraction, 0.0, 1.0)), ImVec2(-1, 0), text);
+  ImGui::PopStyleColor();
+}
+
+void figures_panel(const GuiModel& m, const GuiState& s, const FrameData& f) {
+  if (!ImGui::CollapsingHeader("Live figures", ImGuiTreeNodeFlags_DefaultOpen) || !f.psi) return;
+  const LiveFigures& lf = f.psi->figures;
+  if (lf.within_limits)
+    ImGui::TextColored(kGreenText, "q(psi) within the joint limits%s", lf.singular ? " (singular)" : "");
+  else
+    ImGui::TextColored(kRedText, "INFEASIBLE: q(psi) leaves the joint limits");
+  if (ImGui::BeginTable("joints", 2, ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("q", ImGuiTableColumnFlags_WidthFixed, 120);
+    ImGui::TableSetupColumn("margin to limits", ImGuiTableColumnFlags_WidthStretch);
+    for (int j = 0; j < 7; ++j) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("q%d %8.2f deg", j + 1, lf.q[j] * 180 / kPi);
+      ImGui::TableNextColumn();
+      char t[48];
+      const double mg = lf.margin[j];
+      std::snprintf(t, sizeof t, "%.0f %%  [%.0f, %.0f]", mg * 100, m.robot.lower_rad[j] * 180 / kPi,
+                    m.robot.upper_rad[j] * 180 / kPi);
+      bar(t, mg, mg <= 0 ? kInfeasible : mg < 0.15 ? IM_COL32(230, 150, 30, 255) : kFeasible);
+    }
+    ImGui::EndTable();
+  }
+  auto num = [](double v, bool ok) {
+    static char b[4][32];
+    static int i = 0;
+    i = (i + 1) % 4;
+    if (!ok || !std::isfinite(v)) std::snprintf(b[i], sizeof b[i], "--");
+    else std::snprintf(b[i], sizeof b[i], std::abs(v) >= 1e4 ? "%.4g" : "%.4f", v);
+    return b[i];
+  };
+  ImGui::Text("k_xx %s N/m   k_u %s N/m", num(lf.k_xx, !lf.stiffness_singular), num(lf.k_u, lf.k_u > 0));
+  ImGui::TextDisabled("k_u along (%.2f, %.2f, %.2f)", s.k_u_direction.x(), s.k_u_direction.y(), s.k_u_direction.z());
+  ImGui::Text("Yoshikawa %s   cond(J) %s", num(lf.yoshikawa, true), num(lf.condition, true));
+  ImGui::Text("c_G %s  c_M %s  c_TOT %s (p = %.2f)", num(lf.c_g, true), num(lf.c_m, true), num(lf.c_tot, true),
+              s.priority);
+}
+
+void overlay_panel(const GuiModel& m, GuiState& s, FrameData& f) {
+  if (!ImGui::CollapsingHeader("Overlays and view", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  OverlayToggles& t = s.overlays;
+  ImGui::Checkbox("elbow circle", &t.elbow);
+  ImGui::SameLine();
+  ImGui::Checkbox("arcs", &t.arcs);
+  ImGui::SameLine();
+  ImGui::Checkbox("axes", &t.axes);
+  ImGui::SameLine();
+  ImGui::Checkbox("floor", &t.floor);
+  ImGui::SameLine();
+  ImGui::Checkbox("shadows", &s.shadows);
+  ImGui::Checkbox("manipulability ellipsoid", &t.manipulability);
+  ImGui::SameLine();
+  ImGui::Checkbox("compliance", &t.compliance);
+  ImGui::BeginDisabled(!m.profile);
+  ImGui::Checkbox("path", &t.path);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Reset view")) f.reset_view = true;
+  ImGui::SameLine();
+  ImGui::TextDisabled("drag: orbit, right: pan, wheel: zoom");
+}
+
+void path_panel(const GuiModel& m, GuiState& s) {
+  if (!ImGui::CollapsingHeader("Path playback", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!m.profile) {
+    ImGui::TextDisabled("no study: start with --study seed000 (or a study file)");
+    return;
+  }
+  const Plan& plan = m.profile->plan;
+  if (!plan.found) {
+    ImGui::TextColored(kRedText, "no feasible plan: %s", plan.why.c_str());
+    return;
+  }
+  const int n = static_cast<int>(plan.steps.size());
+  ImGui::Checkbox("follow the plan", &s.follow_plan);
+  ImGui::SameLine();
+  if (ImGui::Button(s.playing ? "Pause" : "Play")) {
+    s.playing = !s.playing;
+    s.follow_plan = true;
+    if (s.playing && s.path_index >= n - 1) s.path_index = 0;
+    s.play_clock = s.path_index;
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1);
+  float sp = static_cast<float>(s.play_points_per_s);
+  if (ImGui::SliderFloat("##speed", &sp, 1, 60, "%.0f points/s")) s.play_points_per_s = sp;
+  if (ImGui::SliderInt("point", &s.path_index, 0, n - 1)) {
+    s.follow_plan = true;
+    s.play_clock = s.path_index;
+  }
+  const PlanStep& st = plan.steps[std::clamp(s.path_index, 0, n - 1)];
+  ImGui::Text("%s = %.4g   gc %d   psi %.1f deg   speed ratio %.2f", metric_name(m.study->metric).c_str(), st.metric,
+              st.gc, st.psi * 180 / kPi, st.speed_ratio);
+  ImGui::TextDisabled("plan: mean %.4g, worst %.4g over %d points", plan.mean, plan.worst, n);
+}
+
+void export_panel(const GuiModel& m, GuiState& s, FrameData& f) {
+  if (!ImGui::CollapsingHeader("Export", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::SetNextItemWidth(150);
+  int wh[2] = {s.export_width, s.export_height};
+  if (ImGui::InputInt2("size", wh)) {
+    s.export_width = std::clamp(wh[0], 16, 8192);
+    s.export_height = std::clamp(wh[1], 16, 8192);
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  const char* backends[] = {"OpenGL", "Embree"};
+  ImGui::Combo("##backend", &s.export_backend, backends, 2);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(70);
+  ImGui::InputInt("spp", &s.export_spp);
+  s.export_spp = std::clamp(s.export_spp, 1, 64);
+  ImGui::SetNextItemWidth(250);
+  ImGui::InputText("##png", &s.export_png);
+  ImGui::SameLine();
+  if (ImGui::Button("Export PNG")) f.export_png = true;
+  ImGui::SetNextItemWidth(250);
+  ImGui::InputText("##pdf", &s.report_pdf);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(f.report_running);
+  if (ImGui::Button(f.report_running ? "Writing..." : "Write report")) f.write_report = true;
+  ImGui::EndDisabled();
+  ImGui::TextDisabled("report of %s", m.study_spec.empty() ? "both shipped studies" : m.study_spec.c_str());
+  if (!f.status.empty()) ImGui::TextWrapped("%s", f.status.c_str());
+}
+
+void sweep_chart(const GuiModel&, GuiState& s, const FrameData& f, ImVec2 size) {
+  const PoseAnalysis& pa = *f.pose;
+  int fi = static_cast<int>(s.figure);
+  ImGui::SetNextItemWidth(160);
+  if (ImGui::Combo("figure", &fi, [](void*, int i, const char** out) {
+        *out = figure_name(static_cast<SweepFigure>(i));
+        return true;
+      }, nullptr, static_cast<int>(SweepFigure::Count)))
+    s.figure = static_cast<SweepFigure>(fi);
+  ImGui::SameLine();
+  ImGui::Text("over psi, gc %d (shaded: feasible arcs; orange: current psi)", s.gc);
+  if (!pa.reachable) {
+    ImGui::TextColored(kRedText, "%s", pa.why.c_str());
+    return;
+  }
+  const std::vector<double> y = sweep_values(pa, s.gc, s.figure);
+  const bool is_q = static_cast<int>(s.figure) < 7;
+  std::vector<bool> valid = pa.sweep.gc[s.gc].within_limits;
+  if (is_q) valid.assign(y.size(), true);
+  Chart c;
+  c.x = &pa.sweep.psi;
+  c.y = &y;
+  c.valid = &valid;
+  c.breaks = &pa.sweep.gc[s.gc].branch_break;
+  c.x_lo = -kPi;
+  c.x_hi = kPi;
+  c.x_degrees = true;
+  c.marker_x = s.psi;
+  c.x_label = "psi [deg]";
+  c.y_label = is_q ? "rad" : figure_name(s.figure);
+  c.feasible = &pa.arcs.gc[s.gc].all;
+  draw_chart(c, size);
+}
+
+void path_chart(const GuiModel& m, const GuiState& s, ImVec2 size) {
+  if (!m.profile || !m.profile->plan.found) {
+    ImGui::TextDisabled("path metric: needs --study with a feasible plan");
+    return;
+  }
+  const Plan& plan = m.profile->plan;
+  static std::vector<double> xs, ys;  // rebuilt each frame: small
+  xs.clear();
+  ys.clear();
+  const auto& sm = m.profile->path.s_m;
+  for (size_t k = 0; k < plan.steps.size(); ++k) {
+    xs.push_back(k < sm.size() ? sm[k] : double(k));
+    ys.push_back(plan.steps[k].metric);
+  }
+  ImGui::Text("%s along the planned path (%s)", metric_name(m.study->metric).c_str(), m.study->name.c_str());
+  Chart c;
+  c.x = &xs;
+  c.y = &ys;
+  c.x_lo = xs.empty() ? 0 : xs.front();
+  c.x_hi = xs.size() < 2 ? c.x_lo + 1 : xs.back();
+  const int k = std::clamp(s.path_index, 0, static_cast<int>(xs.size()) - 1);
+  if (!xs.empty()) c.marker_x = xs[k];
+  c.x_label = "path length s [m]";
+  static std::string unit;
+  unit = metric_name(m.study->metric) + " " + metric_unit(m.study->metric);
+  c.y_label = unit.c_str();
+  draw_chart(c, size);
+}
+
+}  // namespace
+
+void draw_panels(const GuiModel& m, GuiState& s, FrameData& f, const Layout& L, int W, int H) {
+  const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+  ImGui::SetNextWindowPos(ImVec2(W - L.column_w, 0));
+  ImGui::SetNextWindowSize(ImVec2(L.column_w, static_cast<float>(H)));
+  ImGui::Begin("swivel explorer", nullptr, fixed);
+  ImGui::TextDisabled("%s  |  %.0f frames/s  |  psi update %.2f ms", m.visual.source.c_str(), f.fps, f.update_ms);
+  pose_panel(m, s);
+  psi_panel(m, s, f);
+  figures_panel(m, s, f);
+  overlay_panel(m, s, f);
+  path_panel(m, s);
+  export_panel(m, s, f);
+  ImGui::End();
+
+  const float view_w = W - L.column_w;
+  const bool with_path = m.profile.has_value();
+  const float chart_w = with_path ? view_w * 0.58f : view_w;
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(chart_w, L.strip_h));
+  ImGui::Begin("psi sweep", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+  sweep_chart(m, s, f, ImVec2(chart_w - 16, L.strip_h - 42));
+  ImGui::End();
+  if (with_path) {
+    ImGui::SetNextWindowPos(ImVec2(chart_w, 0));
+    ImGui::SetNextWindowSize(ImVec2(view_w - chart_w, L.strip_h));
+    ImGui::Begin("path metric", nullptr, fixed | ImGuiWindowFlags_NoTitleBar);
+    path_chart(m, s, ImVec2(view_w - chart_w - 16, L.strip_h - 42));
+    ImGui::End();
+  }
+}
+
+}  // namespace swivel::gui

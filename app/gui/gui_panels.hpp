@@ -1,0 +1,37 @@
+// The explorer's Dear ImGui panels: a function of the state, every frame.
+#pragma once
+
+#include <string>
+
+#include "app/gui/gui_state.hpp"
+
+namespace swivel::gui {
+
+// What the window derived this frame, and what the panels ask it to do.
+struct FrameData {
+  const PoseAnalysis* pose = nullptr;
+  const PsiAnalysis* psi = nullptr;   // null when the pose is out of reach
+  double fps = 0;
+  double update_ms = 0;               // last ψ update: IK, arcs, ellipsoids, scene
+  std::string gl_description;
+  std::string status;                 // last export / report message
+  bool report_running = false;
+  // Requests from the panels.
+  bool reset_view = false;
+  bool export_png = false;
+  bool write_report = false;
+};
+
+// Layout: the right column of controls and figures, the top strip of charts
+// over the 3D view. The 3D view is the rest: (0, 0) – (view_w, view_h) from
+// the window's lower-left corner.
+struct Layout {
+  float column_w = 430;
+  float strip_h = 230;
+  int view_w(int window_w) const { return std::max(16, window_w - static_cast<int>(column_w)); }
+  int view_h(int window_h) const { return std::max(16, window_h - static_cast<int>(strip_h)); }
+};
+
+void draw_panels(const GuiModel& m, GuiState& s, FrameData& f, const Layout& layout, int window_w, int window_h);
+
+}  // namespace swivel::gui

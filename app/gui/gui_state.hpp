@@ -1,0 +1,155 @@
+// The explorer's one state struct and the pure functions from it to what
+// the window shows (issue 7). Immediate mode (DESIGN.md, "Dear ImGui"): the
+// panels edit GuiState, and every frame the frame is a function of
+//   GuiModel (loaded once) + GuiState (what the user set)
+//   → PoseAnalysis (ψ-independent: IK forms, exact arcs, ψ-sweep figures)
+//   → PsiAnalysis  (at ψ: q, overlays, live figures)
+//   → Scene        (render/scene_builder.hpp, the same builder as `swivel render`).
+// Nothing here needs a window or a GL context: tests/test_gui.cpp drives it.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/arcs.hpp"
+#include "analysis/ik.hpp"
+#include "analysis/study.hpp"
+#include "analysis/study_results.hpp"
+#include "analysis/sweep.hpp"
+#include "analysis/sweep_figures.hpp"
+#include "meshes/robot_visual.hpp"
+#include "render/overlay_data.hpp"
+#include "render/scene_builder.hpp"
+
+namespace swivel::gui {
+
+// What never changes while the window is open.
+struct GuiModel {
+  Robot robot;
+  RobotVisual visual;
+  PsiReference reference = PsiReference::Shimizu;
+  std::string study_spec;                 // empty: no study (no path panel)
+  std::optional<Study> study;
+  std::optional<ProfileResults> profile;  // the study's path at its profile placement, with the plan
+};
+
+// Loads the robot (or the study's robot), the visual (URDF or built-in) and,
+// with a study, its profile placement and plan (analysis/study_results.hpp).
+GuiModel load_model(const std::string& robot_spec, const std::string& study_spec, const std::string& urdf,
+                    const std::string& mesh_root, PsiReference reference);
+// A model for tests: the given robot and visual, no study.
+GuiModel make_model(const Robot& robot, RobotVisual visual, PsiReference reference = PsiReference::Shimizu);
+
+// The figures a ψ-sweep chart can show: q1..q7 (rad) and the ψ-sweep
+// figures of analysis/sweep_figures.hpp.
+enum class SweepFigure { Q1, Q2, Q3, Q4, Q5, Q6, Q7, KXX, KU, Yoshikawa, CG, CM, CTot, Count };
+const char* figure_name(SweepFigure f);
+
+struct OverlayToggles {
+  bool elbow = true;         // elbow circle, ψ marker, S–E–W triangle
+  bool arcs = true;          // feasible arcs of the chosen configuration on the circle
+  bool manipulability = true;  // velocity manipulability ellipsoid at W
+  bool compliance = false;   // translational compliance ellipsoid at the flange
+  bool path = true;          // the study's path (with a study)
+  bool axes = false;         // base and flange frames
+  bool floor = true;
+};
+
+// The orbit camera the mouse drives: eye = target + distance·(cos el cos az,
+// cos el sin az, sin el).
+struct ViewState {
+  double azimuth_deg = -50, elevation_deg = 18, distance_m = 2.5;
+  Vec3 target{0, 0, 0.5};
+  double fov_y_deg = 30;
+};
+Camera view_camera(const ViewState& v);
+// The view framing the arm at q from `from`'s azimuth and elevation (the
+// start view and the "Reset view" button).
+ViewState framing_view(const RobotVisual& visual, const Robot& robot, const Joints& q, double aspect,
+                       const ViewState& from = {});
+
+struct GuiState {
+  // Target flange pose.
+  Vec3 position_m{0.5, 0.0, 0.5};
+  Vec3 rpy_rad{kPi, 0.0, 0.0};
+  double psi = 0;  // swivel ψ, rad, in the model's reference
+  int gc = 0;
+  OverlayToggles overlays;
+  SweepFigure figure = SweepFigure::CTot;
+  Vec3 k_u_direction = Vec3::UnitX();
+  double priority = 0.5;  // p of c_TOT
+  // Path playback (with a study): follow the plan's (gc, ψ) at point path_index.
+  bool follow_plan = false;
+  int path_index = 0;
+  bool playing = false;
+  double play_points_per_s = 10;
+  double play_clock = 0;  // fractional path index while playing
+  ViewState view;
+  bool shadows = true;  // the key light's shadow map in the 3D view (llvmpipe: redrawn whenever the arm moves)
+  // Export.
+  int export_width = 1280, export_height = 720;
+  int export_backend = 0;  // 0: OpenGL, 1: Embree
+  int export_spp = 4;
+  std::string export_png = "swivel_view.png";
+  std::string report_pdf = "swivel_report.pdf";
+};
+
+Pose target_pose(const GuiState& s);
+// With follow_plan and a plan: sets the pose from the path point, gc and ψ
+// from the plan step at path_index (clamped). Returns whether it did.
+bool apply_plan_point(const GuiModel& m, GuiState& s);
+
+// The middle of the widest feasible arc of gc (joined across ±π), or `psi`
+// when gc has none: a start ψ that shows a feasible arm.
+double feasible_start_psi(const GuiModel& m, const GuiState& s);
+
+// ψ-independent analysis of one target pose.
+struct PoseAnalysis {
+  Pose pose;
+  SwivelForms forms;
+  bool reachable = false;
+  std::string why;  // when !reachable
+  FeasibleArcs arcs;
+  std::array<bool, 8> feasible_any{};  // configuration has some feasible ψ
+  PsiSweep sweep;
+  std::array<ConfigurationFigures, 8> figures;
+  Vec3 toward = Vec3::Zero();  // P_M for M and c_M: 0.1 m ahead of W along the flange z axis (as `swivel sweep`)
+};
+PoseAnalysis analyze_pose(const GuiModel& m, const Pose& pose, const Vec3& k_u_direction, double priority,
+                          int sweep_samples = 361);
+// The ψ-sweep values of one figure for one configuration (0 where undefined).
+std::vector<double> sweep_values(const PoseAnalysis& pa, int gc, SweepFigure f);
+
+// Everything at one ψ.
+struct LiveFigures {
+  Joints q = Joints::Zero();
+  bool within_limits = false;
+  bool singular = false;
+  // Per joint: distance to the nearer limit over half the range, 0 at a
+  // limit (negative outside), 1 mid-range.
+  std::array<double, 7> margin{};
+  double k_xx = 0, k_u = 0;  // N/m; 0 where K is singular / the direction is rigid
+  bool stiffness_singular = false;
+  double yoshikawa = 0;
+  double condition = 0;      // σ_max / σ_min of the 6×7 J (infinity at a singularity)
+  double c_g = 0, c_m = 0, c_tot = 0;
+};
+struct PsiAnalysis {
+  double psi = 0;
+  int gc = 0;
+  LiveFigures figures;
+  OverlayData overlays;
+};
+// Requires pa.reachable.
+PsiAnalysis analyze_psi(const GuiModel& m, const PoseAnalysis& pa, double psi, int gc, const Vec3& k_u_direction,
+                        double priority);
+
+// Scene options of the state: the toggles, the view camera, the aspect.
+SceneOptions scene_options(const GuiModel& m, const GuiState& s, double aspect);
+// The scene of the state: the arm at q(ψ, gc), translucent when q leaves the
+// joint limits (the flag in the view), with the overlays asked for.
+Scene state_scene(const GuiModel& m, const GuiState& s, const PsiAnalysis& a, double aspect);
+
+}  // namespace swivel::gui

@@ -1,0 +1,419 @@
+#include "app/gui/gui_window.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GL/glcorearb.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "app/gui/gui_panels.hpp"
+#include "render/gl_renderer.hpp"
+#include "render/image.hpp"
+#include "render/renderer.hpp"
+#include "reports/report.hpp"
+
+namespace swivel::gui {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// The few GL calls the window makes itself (the scene goes through
+// GlSceneRenderer's table; ImGui's backend has its own loader), through
+// glfwGetProcAddress as DESIGN.md asks.
+struct WindowGl {
+  PFNGLGENFRAMEBUFFERSPROC GenFramebuffers = nullptr;
+  PFNGLDELETEFRAMEBUFFERSPROC DeleteFramebuffers = nullptr;
+  PFNGLBINDFRAMEBUFFERPROC BindFramebuffer = nullptr;
+  PFNGLGENRENDERBUFFERSPROC GenRenderbuffers = nullptr;
+  PFNGLDELETERENDERBUFFERSPROC DeleteRenderbuffers = nullptr;
+  PFNGLBINDRENDERBUFFERPROC BindRenderbuffer = nullptr;
+  PFNGLRENDERBUFFERSTORAGEPROC RenderbufferStorage = nullptr;
+  PFNGLFRAMEBUFFERRENDERBUFFERPROC FramebufferRenderbuffer = nullptr;
+  PFNGLBLITFRAMEBUFFERPROC BlitFramebuffer = nullptr;
+  PFNGLCLEARCOLORPROC ClearColor = nullptr;
+  PFNGLCLEARPROC Clear = nullptr;
+  PFNGLVIEWPORTPROC Viewport = nullptr;
+  PFNGLREADPIXELSPROC ReadPixels = nullptr;
+  PFNGLPIXELSTOREIPROC PixelStorei = nullptr;
+  PFNGLREADBUFFERPROC ReadBuffer = nullptr;
+  PFNGLFINISHPROC Finish = nullptr;
+  void load() {
+    auto get = [](const char* n) {
+      void* p = reinterpret_cast<void*>(glfwGetProcAddress(n));
+      if (!p) throw std::runtime_error(std::string("swivel gui: OpenGL function ") + n + " missing");
+      return p;
+    };
+#define SWIVEL_GET(name) name = reinterpret_cast<decltype(name)>(get("gl" #name))
+    SWIVEL_GET(GenFramebuffers);
+    SWIVEL_GET(DeleteFramebuffers);
+    SWIVEL_GET(BindFramebuffer);
+    SWIVEL_GET(GenRenderbuffers);
+    SWIVEL_GET(DeleteRenderbuffers);
+    SWIVEL_GET(BindRenderbuffer);
+    SWIVEL_GET(RenderbufferStorage);
+    SWIVEL_GET(FramebufferRenderbuffer);
+    SWIVEL_GET(BlitFramebuffer);
+    SWIVEL_GET(ClearColor);
+    SWIVEL_GET(Clear);
+    SWIVEL_GET(Viewport);
+    SWIVEL_GET(ReadPixels);
+    SWIVEL_GET(PixelStorei);
+    SWIVEL_GET(ReadBuffer);
+    SWIVEL_GET(Finish);
+#undef SWIVEL_GET
+  }
+};
+
+// The 3D view kept in a colour renderbuffer: redrawn only when the scene
+// changes, copied into the window every frame (llvmpipe draws the arm in
+// milliseconds; ImGui's frames are cheap).
+struct ViewBuffer {
+  WindowGl* gl = nullptr;
+  GLuint fbo = 0, color = 0;
+  int w = 0, h = 0;
+  void ensure(int nw, int nh) {
+    if (fbo && nw == w && nh == h) return;
+    release();
+    w = nw, h = nh;
+    gl->GenFramebuffers(1, &fbo);
+    gl->GenRenderbuffers(1, &color);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, color);
+    gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  void release() {
+    if (fbo) gl->DeleteFramebuffers(1, &fbo);
+    if (color) gl->DeleteRenderbuffers(1, &color);
+    fbo = color = 0;
+  }
+  void blit_to_window() {
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    gl->BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+};
+
+Image read_window(WindowGl& gl, int w, int h) {
+  std::vector<uint8_t> rgba(size_t(w) * h * 4);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl.ReadBuffer(GL_BACK);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const uint8_t* p = &rgba[(size_t(h - 1 - y) * w + x) * 4];
+      uint8_t* q = img.at(x, y);
+      q[0] = p[0], q[1] = p[1], q[2] = p[2];
+    }
+  return img;
+}
+
+// Everything the scene depends on besides the analysis.
+struct SceneKey {
+  OverlayToggles ov;
+  ViewState view;
+  int w = 0, h = 0;
+  bool shadows = true;
+  bool operator==(const SceneKey& o) const {
+    const auto t = [](const OverlayToggles& a) {
+      return std::make_tuple(a.elbow, a.arcs, a.manipulability, a.compliance, a.path, a.axes, a.floor);
+    };
+    return t(ov) == t(o.ov) && view.azimuth_deg == o.view.azimuth_deg && view.elevation_deg == o.view.elevation_deg &&
+           view.distance_m == o.view.distance_m && view.target == o.view.target && w == o.w && h == o.h && shadows == o.shadows;
+  }
+};
+
+void handle_mouse(GuiState& s, const ImGuiIO& io, int view_w, float strip_h, int view_h) {
+  if (io.WantCaptureMouse) return;
+  const ImVec2 p = io.MousePos;
+  const bool inside = p.x >= 0 && p.x < view_w && p.y >= strip_h;
+  ViewState& v = s.view;
+  if (inside && io.MouseWheel != 0) v.distance_m = std::clamp(v.distance_m * std::pow(0.88, io.MouseWheel), 0.2, 20.0);
+  if (!inside && !(io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2])) return;
+  const ImVec2 d = io.MouseDelta;
+  if (d.x == 0 && d.y == 0) return;
+  if (io.MouseDown[0] && inside) {  // orbit
+    v.azimuth_deg = std::fmod(v.azimuth_deg - 0.35 * d.x, 360.0);
+    v.elevation_deg = std::clamp(v.elevation_deg + 0.35 * d.y, -89.0, 89.0);
+  } else if ((io.MouseDown[1] || io.MouseDown[2]) && inside) {  // pan in the view plane
+    const Camera c = view_camera(v);
+    const Vec3 fwd = (c.target - c.eye).normalized();
+    const Vec3 right = fwd.cross(Vec3::UnitZ()).normalized();
+    const Vec3 up = right.cross(fwd);
+    const double px = 2.0 * v.distance_m * std::tan(v.fov_y_deg * kPi / 360) / std::max(1, view_h);
+    v.target += (-d.x * right + d.y * up) * px;
+  }
+}
+
+}  // namespace
+
+int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) {
+  glfwSetErrorCallback([](int code, const char* what) { std::fprintf(stderr, "swivel gui: GLFW %d: %s\n", code, what); });
+  if (!glfwInit()) throw std::runtime_error("swivel gui: cannot open a window (no display? try xvfb-run -a swivel gui ...)");
+  struct GlfwGuard {
+    ~GlfwGuard() { glfwTerminate(); }
+  } glfw_guard;
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_RESIZABLE, opt.screenshot.empty() ? GLFW_TRUE : GLFW_FALSE);
+  GLFWwindow* window = glfwCreateWindow(opt.width, opt.height, "swivel explorer", nullptr, nullptr);
+  if (!window) throw std::runtime_error("swivel gui: no OpenGL 3.3 core context for the window");
+  glfwMakeContextCurrent(window);
+  const bool timed = !opt.screenshot.empty() || opt.benchmark_frames > 0;
+  glfwSwapInterval(timed ? 0 : 1);
+
+  WindowGl gl;
+  gl.load();
+  auto renderer_owner = std::make_unique<GlSceneRenderer>(
+      [](const char* n) { return reinterpret_cast<void*>(glfwGetProcAddress(n)); });
+  GlSceneRenderer& renderer = *renderer_owner;
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 0;
+  const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  if (std::filesystem::exists(font)) io.Fonts->AddFontFromFileTTF(font, 14.0f);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  const Layout layout;
+  {  // the first view frames the arm at the start state
+    apply_plan_point(model, state);
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    const PoseAnalysis p0 = analyze_pose(model, target_pose(state), state.k_u_direction, state.priority, 2);
+    const Joints q0 = p0.reachable ? joints_at(model.robot, p0.forms, state.psi, state.gc).q : Joints::Zero();
+    state.view = framing_view(model.visual, model.robot, q0, double(layout.view_w(fw)) / layout.view_h(fh), state.view);
+  }
+  ViewBuffer view{&gl};
+  PoseAnalysis pose;
+  PsiAnalysis psi;
+  Scene scene;
+  FrameData fd;
+  fd.gl_description = renderer.description();
+  bool have_pose = false, have_psi = false, have_scene = false;
+  Pose last_pose;
+  Vec3 last_dir = state.k_u_direction;
+  double last_priority = state.priority, last_psi = NAN;
+  int last_gc = -1;
+  SceneKey last_key;
+
+  std::thread report_thread;
+  std::atomic<bool> report_running{false};
+  std::mutex status_mutex;
+  std::string report_status;
+
+  // Frame statistics (timed modes print them).
+  int frame = 0;
+  double update_sum_ms = 0, update_max_ms = 0, scene_draw_sum_ms = 0;
+  int updates = 0;
+  const int total_frames = opt.benchmark_frames > 0 ? opt.benchmark_frames : opt.frames;
+  Clock::time_point t_prev = Clock::now();
+  Clock::time_point t_timed_start = t_prev;
+  double fps_smooth = 0;
+  int rc = 0;
+
+  while (!glfwWindowShouldClose(window)) {
+    glfwPollEvents();
+    const Clock::time_point now = Clock::now();
+    const double dt = std::chrono::duration<double>(now - t_prev).count();
+    t_prev = now;
+    if (dt > 0) fps_smooth = fps_smooth == 0 ? 1 / dt : 0.9 * fps_smooth + 0.1 / dt;
+    fd.fps = fps_smooth;
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    const int vw = layout.view_w(fw), vh = layout.view_h(fh);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+
+    if (fd.reset_view) {
+      state.view = framing_view(model.visual, model.robot, have_psi ? psi.figures.q : Joints::Zero(), double(vw) / vh,
+                                ViewState{});
+      fd.reset_view = false;
+    }
+    if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_R)) fd.reset_view = true;
+    handle_mouse(state, io, vw, layout.strip_h, vh);
+
+    // Playback and the benchmark's ψ turn: the state changes, the rest follows.
+    if (state.playing && model.profile && model.profile->plan.found) {
+      const int n = static_cast<int>(model.profile->plan.steps.size());
+      state.play_clock += dt * state.play_points_per_s;
+      if (state.play_clock >= n - 1) state.play_clock = n - 1, state.playing = false;
+      state.path_index = static_cast<int>(state.play_clock);
+    }
+    if (opt.benchmark_frames > 0) state.psi = wrap_angle(-kPi + 2 * kPi * (frame + 0.5) / opt.benchmark_frames);
+    apply_plan_point(model, state);
+
+    // State → analysis → scene, each step only when its inputs changed.
+    const Pose target = target_pose(state);
+    const bool pose_changed = !have_pose || target.p != last_pose.p || target.R != last_pose.R ||
+                              state.k_u_direction != last_dir || state.priority != last_priority;
+    if (pose_changed) {
+      pose = analyze_pose(model, target, state.k_u_direction, state.priority);
+      have_pose = true;
+      last_pose = target;
+      last_dir = state.k_u_direction;
+      last_priority = state.priority;
+      have_psi = false;
+    }
+    const SceneKey key{state.overlays, state.view, vw, vh, state.shadows};
+    bool redraw = false;
+    if (pose.reachable && (!have_psi || state.psi != last_psi || state.gc != last_gc || !(key == last_key))) {
+      const Clock::time_point t0 = Clock::now();
+      const bool analysis_changed = !have_psi || state.psi != last_psi || state.gc != last_gc;
+      if (analysis_changed)
+        psi = analyze_psi(model, pose, state.psi, state.gc, state.k_u_direction, state.priority);
+      scene = state_scene(model, state, psi, double(vw) / vh);
+      const double ms = ms_since(t0);
+      if (analysis_changed) {
+        fd.update_ms = ms;
+        update_sum_ms += ms;
+        update_max_ms = std::max(update_max_ms, ms);
+        ++updates;
+      }
+      have_psi = have_scene = true;
+      last_psi = state.psi;
+      last_gc = state.gc;
+      last_key = key;
+      redraw = true;
+    }
+    if (!pose.reachable) have_scene = false;
+    fd.pose = &pose;
+    fd.psi = pose.reachable && have_psi ? &psi : nullptr;
+    fd.report_running = report_running;
+    {
+      std::lock_guard<std::mutex> lock(status_mutex);
+      if (!report_status.empty()) fd.status = report_status, report_status.clear();
+    }
+
+    draw_panels(model, state, fd, layout, fw, fh);
+
+    // Requests from the panels.
+    if (fd.export_png && have_scene) {
+      fd.export_png = false;
+      try {
+        const Clock::time_point t0 = Clock::now();
+        RenderSettings rs;
+        rs.width = state.export_width;
+        rs.height = state.export_height;
+        rs.samples_per_pixel = state.export_spp;
+        const Scene es = state_scene(model, state, psi, double(rs.width) / rs.height);
+        Image img;
+        if (state.export_backend == 1)
+          img = make_embree_renderer()->render(es, rs);
+        else
+          img = renderer.render(es, rs);
+        write_png(state.export_png, img);
+        char msg[512];
+        std::snprintf(msg, sizeof msg, "wrote %s (%dx%d, %s, %.2f s)", state.export_png.c_str(), rs.width, rs.height,
+                      state.export_backend == 1 ? "Embree" : "OpenGL", ms_since(t0) / 1000);
+        fd.status = msg;
+        redraw = true;  // the offscreen render used the GL state
+      } catch (const std::exception& e) {
+        fd.status = std::string("Export PNG failed: ") + e.what();
+      }
+    }
+    fd.export_png = false;
+    if (fd.write_report && !report_running) {
+      if (report_thread.joinable()) report_thread.join();
+      report::ReportOptions ro;
+      if (!model.study_spec.empty()) ro.studies = {model.study_spec};
+      ro.version = "gui";
+      const std::string out = state.report_pdf;
+      report_running = true;
+      fd.status = "writing " + out + " ...";
+      report_thread = std::thread([ro, out, &report_running, &status_mutex, &report_status] {
+        std::string msg;
+        try {
+          const Clock::time_point t0 = Clock::now();
+          const report::ReportInfo info = report::write_report(out, ro);
+          char b[512];
+          std::snprintf(b, sizeof b, "wrote %s (%d pages, %.1f s)", out.c_str(), info.pages, ms_since(t0) / 1000);
+          msg = b;
+        } catch (const std::exception& e) {
+          msg = std::string("Write report failed: ") + e.what();
+        }
+        std::lock_guard<std::mutex> lock(status_mutex);
+        report_status = msg;
+        report_running = false;
+      });
+    }
+    fd.write_report = false;
+
+    // The frame: the 3D view (redrawn when the scene changed), then ImGui.
+    ImGui::Render();
+    gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl.Viewport(0, 0, fw, fh);
+    gl.ClearColor(0.93f, 0.94f, 0.95f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    if (have_scene) {
+      view.ensure(vw, vh);
+      if (redraw) {
+        const Clock::time_point t0 = Clock::now();
+        RenderSettings rs;
+        rs.width = vw;
+        rs.height = vh;
+        rs.shadows = state.shadows;
+        rs.samples_per_pixel = 1;  // FXAA: llvmpipe's MSAA costs about three frames
+        renderer.draw(scene, rs, view.fbo);
+        scene_draw_sum_ms += ms_since(t0);
+      }
+      view.blit_to_window();
+      gl.Viewport(0, 0, fw, fh);
+    }
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ++frame;
+    if (frame == 1) t_timed_start = Clock::now();  // the first frame loads the meshes into GL
+    if (timed && frame >= total_frames) {
+      if (!opt.screenshot.empty()) {
+        gl.Finish();
+        write_png(opt.screenshot, read_window(gl, fw, fh));
+      }
+      const double s = std::chrono::duration<double>(Clock::now() - t_timed_start).count();
+      std::printf(
+          "swivel gui: %d frames at %dx%d (3D view %dx%d, %s): %.1f frames/s after the first; psi update (IK, arcs, "
+          "ellipsoids, scene) mean %.3f ms, max %.3f ms over %d updates; 3D draw mean %.2f ms%s%s\n",
+          frame, fw, fh, vw, vh, fd.gl_description.c_str(), frame > 1 ? (frame - 1) / s : 0.0,
+          updates ? update_sum_ms / updates : 0.0, update_max_ms, updates,
+          updates ? scene_draw_sum_ms / updates : 0.0, opt.screenshot.empty() ? "" : "; wrote ",
+          opt.screenshot.c_str());
+      glfwSwapBuffers(window);
+      break;
+    }
+    glfwSwapBuffers(window);
+  }
+  if (report_thread.joinable()) report_thread.join();
+  view.release();
+  renderer_owner.reset();  // its GL objects go while the context lives
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  return rc;
+}
+
+}  // namespace swivel::gui
