@@ -268,6 +268,8 @@ class EmbreeRenderer final : public Renderer {
       rtcReleaseGeometry(g);
     }
     rtcCommitScene(top.handle);
+    if (const RTCError err = rtcGetDeviceError(device_.handle); err != RTC_ERROR_NONE)
+      throw std::runtime_error("embree: scene build failed (error " + std::to_string(int(err)) + ")");
     evict();
     f.top = top.handle;
     for (const Light& l : scene.lights) {

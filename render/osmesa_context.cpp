@@ -47,7 +47,10 @@ OsMesaContext::OsMesaContext() : impl_(std::make_unique<Impl>()) {
 }
 
 OsMesaContext::~OsMesaContext() {
-  if (impl_->ctx) impl_->destroy(impl_->ctx);
+  if (impl_->ctx) {
+    impl_->make_current(nullptr, nullptr, 0, 0, 0);  // release the framebuffer before the context
+    impl_->destroy(impl_->ctx);
+  }
   // libOSMesa stays loaded: llvmpipe's threads and atexit handlers may
   // outlive the context.
 }
@@ -62,3 +65,15 @@ void* OsMesaContext::get_proc_address(const char* name) const {
 }
 
 }  // namespace swivel
+
+// LeakSanitizer's built-in suppressions for any program that links this
+// file: Mesa 22.3's OSMesa keeps ≈ 480 bytes from OSMesaMakeCurrent that no
+// call frees (checked: OSMesaMakeCurrent(NULL, …) before
+// OSMesaDestroyContext does not help). Unused without -fsanitize.
+extern "C" __attribute__((used, visibility("default"))) const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}
+// … without the "Suppressions used" table on stderr (CLI tests read it).
+extern "C" __attribute__((used, visibility("default"))) const char* __lsan_default_options() {
+  return "print_suppressions=0";
+}

@@ -139,6 +139,19 @@ TEST(Primitives, ClosedMeshesAreOutwardWithTheRightVolume) {
   EXPECT_GT(volume(lathed), 0);
 }
 
+TEST(Meshes, MarkClosedAgreesWithAnEdgeCount) {
+  for (TriangleMesh m : {sphere(Vec3(1, 2, 3), 0.2), box(Pose{}, Vec3(0.1, 0.2, 0.3)),
+                         cylinder(Vec3(0, 0, 0), Vec3(0, 0, 1), 0.1, 24, true),
+                         cylinder(Vec3(0, 0, 0), Vec3(0, 0, 1), 0.1, 24, false), triangle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0))}) {
+    mark_closed(m);
+    EXPECT_EQ(m.closed, closed_and_oriented(m) && volume(m) > 0);
+  }
+  TriangleMesh inside_out = box(Pose{}, Vec3(0.1, 0.1, 0.1));
+  for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
+  mark_closed(inside_out);
+  EXPECT_FALSE(inside_out.closed);
+}
+
 TEST(Primitives, EllipsoidLiesOnItsQuadricWithOutwardNormals) {
   Mat3 A;
   A << 0.3, 0.05, 0.0, -0.02, 0.1, 0.01, 0.0, 0.03, 0.05;  // columns: semi-axes
@@ -346,8 +359,10 @@ TEST(UrdfVisual, ChainThatDoesNotMatchTheRobotIsAnInputError) {
 TEST(BuiltinModel, BodiesSitOnTheirJointsForBothRobots) {
   for (const char* name : {"iiwa7", "iiwa14"}) {
     const Robot robot = load_robot(name);
-    const RobotVisual v = builtin_iiwa_visual(robot);
-    EXPECT_GT(v.triangle_count(), 80000u);
+    // The iiwa 7 as drawn (4 mm); the iiwa 14 coarser, for time (sanitizer builds).
+    const bool fine = std::string(name) == "iiwa7";
+    const RobotVisual v = builtin_iiwa_visual(robot, {fine ? 0.004 : 0.008});
+    EXPECT_GT(v.triangle_count(), fine ? 80000u : 20000u);
     EXPECT_LT(v.triangle_count(), 300000u);
     std::array<bool, 8> has{};
     for (const auto& p : v.parts) {
@@ -359,7 +374,7 @@ TEST(BuiltinModel, BodiesSitOnTheirJointsForBothRobots) {
     // The orange links are closed surfaces.
     for (const auto& p : v.parts) {
       if (p.name.rfind("link_", 0) == 0 || p.name == "base") {
-        EXPECT_TRUE(closed_and_oriented(*p.mesh)) << name << " " << p.name;
+        EXPECT_TRUE(p.mesh->closed) << name << " " << p.name;  // mark_closed's check, run by the builder
       }
     }
     // For any q the flange part's top face is centred on fk's flange.
