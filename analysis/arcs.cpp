@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "analysis/input_error.hpp"
 
@@ -112,20 +113,26 @@ struct Events {
 //    with dq/dψ = −σ w'/√(1 − w²).
 // Rising through the upper limit leaves the set, through the lower enters.
 // `jump` is set where u = v = 0: the joint is undefined and jumps there.
-void joint_events(const JointForm& f, double lo, double hi, Events ev[2], bool& jump) {
+// cos and sin of a joint's two limits, computed once per pose.
+struct LimitTrig {
+  double c[2], s[2];  // [0]: lower, [1]: upper
+  LimitTrig(double lo, double hi) : c{std::cos(lo), std::cos(hi)}, s{std::sin(lo), std::sin(hi)} {}
+};
+
+void joint_events(const JointForm& f, double lo, double hi, const LimitTrig& trig, Events ev[2], bool& jump) {
   for (int which = 0; which < 2; ++which) {
     const double th = which == 0 ? lo : hi;
     const int at_upper = which == 1 ? -1 : 1;
     if (std::abs(th) > kPi) continue;  // no angle there (used to ask for one level only)
     if (f.cosine) {
-      const Roots r = roots_of(f.u - Sinusoid{0, 0, std::cos(th)});
+      const Roots r = roots_of(f.u - Sinusoid{0, 0, trig.c[which]});
       for (int sigma : {1, -1}) {
         if (sigma * th < 0) continue;
         for (int i = 0; i < r.n; ++i) ev[sigma > 0 ? 0 : 1].add(r.psi[i], at_upper * (-sigma * r.slope[i]));
       }
       continue;
     }
-    const double ct = std::cos(th), st = std::sin(th);
+    const double ct = trig.c[which], st = trig.s[which];
     const Roots r = roots_of(f.u * ct - f.v * st);
     for (int i = 0; i < r.n; ++i) {
       const double h = f.u.at(r.s[i], r.c[i]) * st + f.v.at(r.s[i], r.c[i]) * ct;
@@ -173,7 +180,7 @@ IntervalSet from_events(Events ev, double offset) {
 IntervalSet classify_pieces(const JointForm& f, int sigma, double lo, double hi, double offset) {
   Events ev[2];
   bool jump = false;
-  joint_events(f, lo, hi, ev, jump);
+  joint_events(f, lo, hi, LimitTrig(lo, hi), ev, jump);
   std::vector<double> cuts;
   for (int i = 0; i < ev[sigma > 0 ? 0 : 1].n; ++i) cuts.push_back(ev[sigma > 0 ? 0 : 1].e[i].psi);
   const Roots r = roots_of(f.u);
@@ -189,14 +196,14 @@ IntervalSet classify_pieces(const JointForm& f, int sigma, double lo, double hi,
 }
 
 // Both branches' sets of one joint of one elbow sign.
-void joint_sets(const JointForm& f, double lo, double hi, double offset, IntervalSet out[2]) {
+void joint_sets(const JointForm& f, double lo, double hi, const LimitTrig& trig, double offset, IntervalSet out[2]) {
   if (f.constant) {
     out[0] = out[1] = (f.q4 >= lo && f.q4 <= hi) ? full_circle() : IntervalSet{};
     return;
   }
   Events ev[2];
   bool jump = false;
-  joint_events(f, lo, hi, ev, jump);
+  joint_events(f, lo, hi, trig, ev, jump);
   for (int k = 0; k < 2; ++k) {
     const int sigma = k == 0 ? 1 : -1;
     if (jump) {
@@ -215,9 +222,19 @@ struct ElbowSets {
   IntervalSet joint[7][2];  // [joint][0: σ = +1, 1: σ = −1]
 };
 
-ElbowSets elbow_sets(const Robot& robot, const SwivelForms::Elbow& el) {
+struct RobotLimits {
+  std::array<LimitTrig, 7> trig;
+  explicit RobotLimits(const Robot& r)
+      : trig{LimitTrig(r.lower_rad[0], r.upper_rad[0]), LimitTrig(r.lower_rad[1], r.upper_rad[1]),
+             LimitTrig(r.lower_rad[2], r.upper_rad[2]), LimitTrig(r.lower_rad[3], r.upper_rad[3]),
+             LimitTrig(r.lower_rad[4], r.upper_rad[4]), LimitTrig(r.lower_rad[5], r.upper_rad[5]),
+             LimitTrig(r.lower_rad[6], r.upper_rad[6])} {}
+};
+
+ElbowSets elbow_sets(const Robot& robot, const RobotLimits& limits, const SwivelForms::Elbow& el) {
   ElbowSets e;
-  for (int j = 0; j < 7; ++j) joint_sets(joint_form(el, j), robot.lower_rad[j], robot.upper_rad[j], el.psi_offset, e.joint[j]);
+  for (int j = 0; j < 7; ++j)
+    joint_sets(joint_form(el, j), robot.lower_rad[j], robot.upper_rad[j], limits.trig[j], el.psi_offset, e.joint[j]);
   return e;
 }
 
@@ -265,15 +282,29 @@ IntervalSet to_set(const SmallSet& s) {
 // The eight configurations of an elbow sign share the per-joint sets; the
 // arm group depends on the arm sign only and the wrist group on the wrist
 // sign only, so each is intersected once for its two configurations.
-void assemble_elbow(const ElbowSets& e, int k, std::array<ConfigurationArcs, 8>& gcs) {
+void assemble_elbow(ElbowSets& e, int k, std::array<ConfigurationArcs, 8>& gcs) {
   SmallSet arm[2], wrist[2], all;
   for (int s = 0; s < 2; ++s) {
     intersect_joints(e, s /* gc bit 1: arm sign */, 0, 3, arm[s]);
     intersect_joints(e, s << 2 /* gc bit 4: wrist sign */, 4, 6, wrist[s]);
   }
+  // In the order 0, 1, 4, 5 the last configuration to use a per-joint set
+  // takes it by move: arm sets (σ_arm) last at gc 4 and 5, wrist sets
+  // (σ_wrist) at gc 1 and 5, q4's at gc 5.
+  auto last_use = [](int gc, int j) {
+    if (j < 3) return gc == 4 || gc == 5;
+    if (j > 3) return gc == 1 || gc == 5;
+    return gc == 5;
+  };
   for (int gc : {0, 1, 4, 5}) {
     ConfigurationArcs& out = gcs[gc | (k << 1)];
-    for (int j = 0; j < 7; ++j) out.joint[j] = e.joint[j][sign_for(gc, j) > 0 ? 0 : 1];
+    for (int j = 0; j < 7; ++j) {
+      IntervalSet& src = e.joint[j][sign_for(gc, j) > 0 ? 0 : 1];
+      if (last_use(gc, j))
+        out.joint[j] = std::move(src);
+      else
+        out.joint[j] = src;
+    }
     const SmallSet& a = arm[gc & 1];
     const SmallSet& w = wrist[(gc >> 2) & 1];
     out.arm = to_set(a);
@@ -295,7 +326,8 @@ void assemble_elbow(const ElbowSets& e, int k, std::array<ConfigurationArcs, 8>&
 ConfigurationArcs configuration_arcs(const Robot& robot, const SwivelForms& forms, int gc) {
   std::array<ConfigurationArcs, 8> gcs;
   const int k = (gc & 2) ? 1 : 0;
-  assemble_elbow(elbow_sets(robot, forms.elbow[k]), k, gcs);
+  ElbowSets e = elbow_sets(robot, RobotLimits(robot), forms.elbow[k]);
+  assemble_elbow(e, k, gcs);
   return gcs[gc];
 }
 
@@ -303,7 +335,11 @@ FeasibleArcs feasible_arcs(const Robot& robot, const SwivelForms& forms) {
   FeasibleArcs out;
   out.reach = forms.reach;
   if (forms.reach != Reach::Ok) return out;
-  for (int k = 0; k < 2; ++k) assemble_elbow(elbow_sets(robot, forms.elbow[k]), k, out.gc);
+  const RobotLimits limits(robot);
+  for (int k = 0; k < 2; ++k) {
+    ElbowSets e = elbow_sets(robot, limits, forms.elbow[k]);
+    assemble_elbow(e, k, out.gc);
+  }
   IntervalSet pieces;
   for (const auto& c : out.gc) pieces.insert(pieces.end(), c.all.begin(), c.all.end());
   out.union_all = normalized(std::move(pieces));
@@ -321,7 +357,7 @@ std::vector<double> joint_crossings(const SwivelForms& forms, int gc, int joint,
   if (f.constant) return out;
   Events ev[2];
   bool jump = false;
-  joint_events(f, level, 10.0 /* beyond any angle: no crossing */, ev, jump);
+  joint_events(f, level, 10.0 /* beyond any angle: no crossing */, LimitTrig(level, 10.0), ev, jump);
   const Events& mine = ev[sign_for(gc, joint) > 0 ? 0 : 1];
   for (int i = 0; i < mine.n; ++i) out.push_back(wrap_angle(mine.e[i].psi + el.psi_offset));
   std::sort(out.begin(), out.end());
