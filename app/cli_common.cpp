@@ -86,6 +86,25 @@ Pose PoseArgs::pose(const CommonArgs& common) const {
   return pose;
 }
 
+void parse_size(const std::string& text, int min_side, int& w, int& h) {
+  const auto x = text.find('x');
+  auto bad = [&] {
+    throw InputError("--size: '" + text + "' is not a size (allowed: WxH, " + std::to_string(min_side) +
+                     "..8192 pixels each, e.g. 1280x720)");
+  };
+  if (x == std::string::npos || x == 0 || x + 1 >= text.size()) bad();
+  try {
+    size_t used = 0;
+    w = std::stoi(text.substr(0, x), &used);
+    if (used != x) bad();
+    h = std::stoi(text.substr(x + 1), &used);
+    if (used != text.size() - x - 1) bad();
+  } catch (const std::logic_error&) {
+    bad();
+  }
+  if (w < min_side || h < min_side || w > 8192 || h > 8192) bad();
+}
+
 std::vector<int> parse_gc(const std::string& text) {
   if (text == "all") return {0, 1, 2, 3, 4, 5, 6, 7};
   if (text.size() == 1 && text[0] >= '0' && text[0] <= '7') return {text[0] - '0'};

@@ -37,6 +37,9 @@ struct PoseArgs {
   Pose pose(const CommonArgs& common) const;
 };
 
+// --size WxH, each side in [min_side, 8192] pixels.
+void parse_size(const std::string& text, int min_side, int& w, int& h);
+
 // --gc N|all → the list of configurations.
 std::vector<int> parse_gc(const std::string& text);
 

@@ -33,27 +33,9 @@ struct GuiArgs {
   bool no_shadows = false;
 };
 
-void parse_window_size(const std::string& text, int& w, int& h) {
-  const auto x = text.find('x');
-  auto bad = [&] {
-    throw InputError("--size: '" + text + "' is not a size (allowed: WxH, 320..8192 pixels each, e.g. 1280x720)");
-  };
-  if (x == std::string::npos) bad();
-  try {
-    size_t used = 0;
-    w = std::stoi(text.substr(0, x), &used);
-    if (used != x) bad();
-    h = std::stoi(text.substr(x + 1), &used);
-    if (used != text.size() - x - 1) bad();
-  } catch (const std::logic_error&) {
-    bad();
-  }
-  if (w < 320 || h < 320 || w > 8192 || h > 8192) bad();
-}
-
 int run_gui(const GuiArgs& a) {
   gui::WindowOptions wo;
-  parse_window_size(a.size, wo.width, wo.height);
+  parse_size(a.size, 320, wo.width, wo.height);
   if (a.frames < 1 || a.frames > 100000) throw InputError("--frames: " + std::to_string(a.frames) + " (allowed: 1..100000)");
   if (a.benchmark_frames < 0) throw InputError("--benchmark-frames: must be >= 0");
   wo.screenshot = a.screenshot;

@@ -36,24 +36,6 @@ struct RenderArgs {
   int spp = 4;
 };
 
-void parse_size(const std::string& text, int& w, int& h) {
-  const auto x = text.find('x');
-  auto bad = [&] {
-    throw InputError("--size: '" + text + "' is not a size (allowed: WxH, 16..8192 pixels each, e.g. 1280x720)");
-  };
-  if (x == std::string::npos || x == 0 || x + 1 >= text.size()) bad();
-  try {
-    size_t used = 0;
-    w = std::stoi(text.substr(0, x), &used);
-    if (used != x) bad();
-    h = std::stoi(text.substr(x + 1), &used);
-    if (used != text.size() - x - 1) bad();
-  } catch (const std::logic_error&) {
-    bad();
-  }
-  if (w < 16 || h < 16 || w > 8192 || h > 8192) bad();
-}
-
 CameraSpec parse_camera(const std::string& text) {
   CameraSpec c;
   if (text.empty()) return c;
@@ -110,7 +92,7 @@ OverlayData overlays_at(const Robot& robot, const Joints& q, PsiReference ref, c
 int run_render(const RenderArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   int width = 0, height = 0;
-  parse_size(a.size, width, height);
+  parse_size(a.size, 16, width, height);
   SceneOptions opt;
   opt.overlays = parse_overlays(a.overlays);
   opt.camera = parse_camera(a.camera);

@@ -7,6 +7,7 @@
 #include "analysis/input_error.hpp"
 #include "analysis/robot_file.hpp"
 #include "tests/cli_run.hpp"
+#include "tests/test_support.hpp"
 
 using namespace swivel;
 
@@ -27,12 +28,6 @@ joint_stiffness:
   source: test
   values_nm_per_rad: [1, 2, 3, 4, 5, 6, 7]
 )";
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return s.replace(at, from.size(), to);
-}
 
 std::string error_of(const std::string& text) {
   try {
@@ -83,7 +78,7 @@ struct ErrorCase {
 class RobotFileErrors : public ::testing::TestWithParam<ErrorCase> {};
 
 TEST_P(RobotFileErrors, OneLineWithFileLineKey) {
-  const std::string msg = error_of(replace(kGood, GetParam().from, GetParam().to));
+  const std::string msg = error_of(test::replace_once(kGood, GetParam().from, GetParam().to));
   EXPECT_TRUE(std::regex_search(msg, std::regex(GetParam().expect))) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos);
 }
@@ -124,7 +119,7 @@ TEST(RobotFile, EmptyFile) { EXPECT_EQ(error_of(""), "r.yaml:1: (file): empty ro
 
 TEST(RobotFile, CliReportsFileErrorsWithExitTwo) {
   const std::string path = "/tmp/swivel_bad_robot.yaml";
-  std::ofstream(path) << replace(kGood, "  d_ew: 0.4", "  d_ew: -1");
+  std::ofstream(path) << test::replace_once(kGood, "  d_ew: 0.4", "  d_ew: -1");
   const auto r = test::run_swivel("fk --q 0,0,0,0,0,0,0 --robot " + path);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, path + ":5: lengths_m.d_ew: must be positive, got -1 (allowed: > 0)\n");

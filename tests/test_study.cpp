@@ -43,12 +43,6 @@ profile:
   psi_deg: [0, 30]
 )";
 
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return s.replace(at, from.size(), to);
-}
-
 std::string error_of(const std::string& text) {
   try {
     parse_study(text, "s.yaml");
@@ -85,7 +79,7 @@ struct StudyError {
 class StudyFileErrors : public ::testing::TestWithParam<StudyError> {};
 
 TEST_P(StudyFileErrors, OneLineWithFileLineKey) {
-  const std::string msg = error_of(replace(kStudy, GetParam().from, GetParam().to));
+  const std::string msg = error_of(test::replace_once(kStudy, GetParam().from, GetParam().to));
   EXPECT_TRUE(std::regex_search(msg, std::regex(GetParam().expect))) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos);
 }
@@ -113,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
         StudyError{"metric:", "colour: red\nmetric:", R"(^s\.yaml:12: colour: unknown key)"}));
 
 TEST(StudyFile, WaypointPathWithPerPointOrientation) {
-  const std::string text = replace(kStudy, "  type: line\n  start_m: [0.5, -0.05, 0.6]\n  end_m: [0.5, 0.05, 0.6]\n  points: 6\n",
+  const std::string text = test::replace_once(kStudy, "  type: line\n  start_m: [0.5, -0.05, 0.6]\n  end_m: [0.5, 0.05, 0.6]\n  points: 6\n",
                                    "  type: waypoints\n  waypoints_m: [[0.5, 0, 0.6], [0.5, 0.1, 0.6], [0.4, 0.1, 0.6]]\n"
                                    "  rpy_deg_per_waypoint: [[180, 0, 0], [180, 0, 10], [180, 0, 20]]\n");
   const Study st = parse_study(text, "s.yaml");
@@ -216,7 +210,7 @@ TEST(FeasibilityMap, ResultsDoNotDependOnTheThreadCount) {
 }
 
 TEST(FeasibilityMap, OneCellGridAndOnePointPath) {
-  Study st = parse_study(replace(replace(kStudy, "  x_m: [0.3, 0.7, 5]\n  z_m: [0.2, 0.8, 4]", "  x_m: [0.5, 0.5, 1]\n  z_m: [0.6, 0.6, 1]"),
+  Study st = parse_study(test::replace_once(test::replace_once(kStudy, "  x_m: [0.3, 0.7, 5]\n  z_m: [0.2, 0.8, 4]", "  x_m: [0.5, 0.5, 1]\n  z_m: [0.6, 0.6, 1]"),
                                  "  points: 6", "  points: 1"),
                          "s.yaml");
   EXPECT_EQ(st.path.poses.size(), 1u);

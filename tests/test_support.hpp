@@ -1,7 +1,10 @@
 // Shared helpers of the test suites.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <random>
+#include <string>
 
 #include "analysis/robot.hpp"
 #include "analysis/robot_file.hpp"
@@ -27,6 +30,13 @@ inline double joints_diff(const Joints& a, const Joints& b) {
 
 inline double pose_diff(const Pose& a, const Pose& b) {
   return std::max((a.p - b.p).cwiseAbs().maxCoeff(), (a.R - b.R).cwiseAbs().maxCoeff());
+}
+
+// Replaces the first occurrence of `from` (which must occur) in s.
+inline std::string replace_once(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
 }
 
 }  // namespace swivel::test
