@@ -12,6 +12,22 @@ add_compile_options(-Wall -Wextra)
 
 option(SWIVEL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SWIVEL_BUILD_BENCH "Build the Google Benchmark target" ON)
+option(SWIVEL_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (tools/test-sanitize.sh)" OFF)
+option(SWIVEL_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang only; tools/fuzz-short.sh)" OFF)
+
+# ASan + UBSan: any UB aborts (no recovery), so a ctest run fails on the first report.
+if(SWIVEL_SANITIZE OR SWIVEL_FUZZ)
+  set(SWIVEL_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${SWIVEL_SANITIZER_FLAGS})
+  add_link_options(${SWIVEL_SANITIZER_FLAGS})
+endif()
+if(SWIVEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SWIVEL_FUZZ=ON needs clang (-DCMAKE_CXX_COMPILER=clang++): libFuzzer is clang's")
+  endif()
+  # Coverage instrumentation for the libraries; the targets add -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Executables land in build/ so that the README's build/swivel holds.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -27,6 +43,12 @@ set(SWIVEL_ASSET_DIR "${CMAKE_SOURCE_DIR}/assets")
 
 add_subdirectory(analysis)
 add_subdirectory(meshes)
+if(SWIVEL_FUZZ)
+  # The fuzz targets read files and command-line text: analysis/ (robot and
+  # study files), meshes/ (URDF) and app/cli_common; nothing else is built.
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(render)
 add_subdirectory(reports)
 add_subdirectory(app)

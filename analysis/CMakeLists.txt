@@ -8,6 +8,7 @@ add_library(swivel_analysis
   intervals.cpp
   stiffness.cpp
   manipulability.cpp
+  symmetric_eigen.cpp
   indices.cpp
   arcs.cpp
   sweep.cpp

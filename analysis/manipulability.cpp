@@ -8,38 +8,45 @@
 #include <stdexcept>
 
 #include "analysis/kinematics.hpp"
+#include "analysis/symmetric_eigen.hpp"
 
 namespace swivel {
 namespace {
 
 // The eigen-decomposition of A = J Jᵀ as an ellipsoid (seed 001 eqs.
-// (3.15)–(3.22)).
+// (3.15)–(3.22)): eigenvalues λ descending, unit eigenvectors as columns.
+// 6×6: cyclic Jacobi, parallel ordering (analysis/symmetric_eigen.hpp),
+// ~1.4× faster here than Householder + implicit QR (docs/performance.md).
+// 3×3: Eigen's closed-form (trigonometric) solver, ~3× faster
+// than its QR iteration, residual ‖A V − V Λ‖ ~ 1e-15·‖A‖ in the tests;
+// ascending, so read backwards.
 template <int N>
 ManipEllipsoid<N> ellipsoid_of(const Eigen::Matrix<double, N, N>& A) {
   using Mat = Eigen::Matrix<double, N, N>;
-  // 3×3: Eigen's closed-form (trigonometric) solver, ~3× faster than its
-  // QR iteration, residual ‖A V − V Λ‖ ~ 1e-15·‖A‖ in the tests. 6×6:
-  // tridiagonalization and implicit QR (Householder, Givens).
-  const Mat S = 0.5 * (A + A.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat> es;
-  if constexpr (N == 3)
-    es.computeDirect(S);
-  else
-    es.compute(S);
-  const Eigen::Matrix<double, N, 1> lambda = es.eigenvalues();  // ascending
-  const Mat& V = es.eigenvectors();
+  Eigen::Matrix<double, N, 1> lambda;  // descending
+  Mat V;
+  if constexpr (N == 3) {
+    Eigen::SelfAdjointEigenSolver<Mat> es;
+    es.computeDirect(0.5 * (A + A.transpose()));
+    lambda = es.eigenvalues().reverse();
+    V = es.eigenvectors().rowwise().reverse();
+  } else {
+    const SymmetricEigen<N> es = symmetric_eigen(A);  // reads ½(A + Aᵀ)
+    lambda = es.values;
+    V = es.vectors;
+  }
   ManipEllipsoid<N> e;
-  const double lambda_max = std::max(0.0, lambda[N - 1]);
+  const double lambda_max = std::max(0.0, lambda[0]);
   // Eigenvalues of J Jᵀ carry absolute errors ~ ε·λ_max: below 8ε·λ_max the
   // rank is lost to working precision.
   const double zero = 8.0 * std::numeric_limits<double>::epsilon() * lambda_max;
   e.yoshikawa = 1.0;
   for (int i = 0; i < N; ++i) {
-    const double l = lambda[N - 1 - i];  // descending
+    const double l = lambda[i];
     e.sigma[i] = l > zero ? std::sqrt(l) : 0.0;
     e.force[i] = e.sigma[i] > 0 ? 1.0 / e.sigma[i] : std::numeric_limits<double>::infinity();
     e.yoshikawa *= e.sigma[i];
-    Eigen::Matrix<double, N, 1> v = V.col(N - 1 - i);
+    Eigen::Matrix<double, N, 1> v = V.col(i);
     int k = 0;
     v.cwiseAbs().maxCoeff(&k);
     if (v[k] < 0) v = -v;
@@ -48,6 +55,20 @@ ManipEllipsoid<N> ellipsoid_of(const Eigen::Matrix<double, N, N>& A) {
   if constexpr (N == 3) e.axes.col(2) = e.axes.col(0).cross(e.axes.col(1)).array() + 0.0;
   e.inverse_condition = e.sigma[0] > 0 ? e.sigma[N - 1] / e.sigma[0] : 0.0;
   return e;
+}
+
+// The wrist centre W = p_7 − d_wf·z_6 read off J, without a second pass of
+// FK (~90 ns, a sixth of manipulability_figures). p_7 from J's first two
+// columns (seed 000 eqs. (75)–(78), J_i = [z_{i−1} × (p_7 − o_{i−1}); z_{i−1}]):
+// column 1 has z_0 = e_z, o_0 = 0, so J_v1 = (−p_y, p_x, 0); column 2 has
+// o_1 = S = (0, 0, d_bs) and z_1 ⊥ e_z (α_1 = −90°), so with u = p_7 − S,
+// J_v2 = (z_1y·u_z, −z_1x·u_z, ·) and u_z = z_1y·J_v2,x − z_1x·J_v2,y
+// (z_1x² + z_1y² = 1). Agrees with fk(...).wrist to rounding (≤ 1e-14 m
+// in tests/test_manipulability.cpp).
+Vec3 wrist_from_jacobian(const Jacobian& J, const Robot& robot) {
+  const double z1x = J(3, 1), z1y = J(4, 1);
+  const Vec3 p7(J(1, 0), -J(0, 0), robot.d_bs_m + z1y * J(0, 1) - z1x * J(1, 1));
+  return p7 - robot.d_wf_m * J.block<3, 1>(3, 6);  // seed 000 eq. (31)
 }
 
 }  // namespace
@@ -85,16 +106,13 @@ Manipulability manipulability(const Jacobian& J, double d_wf_m, const Vec3& wris
 
 Manipulability manipulability(const Robot& robot, const Joints& q) {
   const Jacobian J = jacobian(robot, q);
-  const Pose f = flange_pose(robot, q);
-  const Vec3 wrist = f.p - robot.d_wf_m * f.R.col(2);  // seed 000 eq. (31)
-  return manipulability(J, robot.d_wf_m, wrist);
+  return manipulability(J, robot.d_wf_m, wrist_from_jacobian(J, robot));
 }
 
 ManipulabilityFigures manipulability_figures(const Robot& robot, const Joints& q, const Vec3& p_m) {
   const Jacobian J = jacobian(robot, q);
-  const Pose f = flange_pose(robot, q);
   ManipulabilityFigures out;
-  out.wrist = f.p - robot.d_wf_m * f.R.col(2);
+  out.wrist = wrist_from_jacobian(J, robot);
   const Eigen::Matrix<double, 6, 6> A = J * J.transpose();
   const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(A);
   if (llt.info() == Eigen::Success) out.yoshikawa = llt.matrixLLT().diagonal().prod();  // √det = Π L_ii

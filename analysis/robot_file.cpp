@@ -37,10 +37,17 @@ Robot parse_robot(const std::string& yaml_text, const std::string& file) {
 
   const YAML::Node len = r.need(root, "", "lengths_m");
   r.only_keys(len, "lengths_m", {"d_bs", "d_se", "d_ew", "d_wf"});
-  robot.d_bs_m = r.positive(r.need(len, "lengths_m", "d_bs"), "lengths_m.d_bs");
-  robot.d_se_m = r.positive(r.need(len, "lengths_m", "d_se"), "lengths_m.d_se");
-  robot.d_ew_m = r.positive(r.need(len, "lengths_m", "d_ew"), "lengths_m.d_ew");
-  robot.d_wf_m = r.positive(r.need(len, "lengths_m", "d_wf"), "lengths_m.d_wf");
+  // Bounded so that squared distances and their inverses stay finite (a
+  // 1e300 m link overflowed the reach test to Inf).
+  auto length = [&](const char* k) {
+    const std::string key = std::string("lengths_m.") + k;
+    r.positive(r.need(len, "lengths_m", k), key);
+    return r.in_range(len[k], key, 1e-3, 10.0, "0.001..10 m");
+  };
+  robot.d_bs_m = length("d_bs");
+  robot.d_se_m = length("d_se");
+  robot.d_ew_m = length("d_ew");
+  robot.d_wf_m = length("d_wf");
 
   const YAML::Node lim = r.need(root, "", "joint_limits_deg");
   r.only_keys(lim, "joint_limits_deg", {"lower", "upper"});
@@ -72,11 +79,17 @@ Robot parse_robot(const std::string& yaml_text, const std::string& file) {
   robot.stiffness_source = r.text(r.need(st, "joint_stiffness", "source"), "joint_stiffness.source");
   const YAML::Node kv = r.need(st, "joint_stiffness", "values_nm_per_rad");
   robot.joint_stiffness_nm_per_rad = r.vector<7>(kv, "joint_stiffness.values_nm_per_rad");
-  for (int i = 0; i < 7; ++i) r.positive(kv[i], "joint_stiffness.values_nm_per_rad[" + std::to_string(i) + "]");
+  for (int i = 0; i < 7; ++i) {
+    const std::string key = "joint_stiffness.values_nm_per_rad[" + std::to_string(i) + "]";
+    r.positive(kv[i], key);
+    // K = (J K_theta^-1 J^T)^-1 must stay finite.
+    r.in_range(kv[i], key, 1.0, 1e9, "1..1e9 Nm/rad");
+  }
 
   if (const YAML::Node tool = root["tool"]) {
     r.only_keys(tool, "tool", {"position_m", "rpy_deg"});
     const Vec3 p = r.vector<3>(r.need(tool, "tool", "position_m"), "tool.position_m");
+    if (p.cwiseAbs().maxCoeff() > 10.0) r.fail(tool["position_m"], "tool.position_m", "out of range", "|x|, |y|, |z| <= 10 m");
     const Vec3 rpy = r.vector<3>(r.need(tool, "tool", "rpy_deg"), "tool.rpy_deg");
     robot.tool = Pose{rotation_from_rpy(rpy * kDeg), p};
     robot.has_tool = true;
@@ -87,15 +100,13 @@ Robot parse_robot(const std::string& yaml_text, const std::string& file) {
 Robot load_robot(const std::string& spec) {
   std::string path = spec;
   if (spec == "iiwa7" || spec == "iiwa14") path = asset_dir() + "/robots/" + spec + ".yaml";
-  std::ifstream in(path);
-  if (!in) {
+  const std::optional<std::string> text = read_input_file(path, "robot file");
+  if (!text) {
     if (spec.find('/') == std::string::npos && spec.find(".yaml") == std::string::npos)
-      throw InputError("--robot: unknown robot '" + spec + "' (allowed: iiwa7, iiwa14, PATH.yaml)");
-    throw InputError(path + ":0: (file): cannot open robot file");
+      throw InputError("--robot: unknown robot '" + one_line(spec) + "' (allowed: iiwa7, iiwa14, PATH.yaml)");
+    throw InputError(one_line(path) + ":0: (file): cannot open robot file");
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_robot(ss.str(), path);
+  return parse_robot(*text, path);
 }
 
 }  // namespace swivel

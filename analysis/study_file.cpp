@@ -18,6 +18,20 @@ std::string directory_of(const std::string& file) {
   return slash == std::string::npos ? "." : file.substr(0, slash);
 }
 
+// Positions and coordinates in a study: far beyond any arm at 1000 m, and
+// their squares stay finite (1e300 overflowed the reach test to Inf).
+constexpr double kMaxCoordinate_m = 1e3;
+
+Vec3 read_position(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  const Vec3 p = r.vector<3>(n, key);
+  if (p.cwiseAbs().maxCoeff() > kMaxCoordinate_m) r.fail(n, key, "out of range", "|x|, |y|, |z| <= 1000 m");
+  return p;
+}
+
+double read_coordinate(const YamlReader& r, const YAML::Node& n, const std::string& key) {
+  return r.in_range(n, key, -kMaxCoordinate_m, kMaxCoordinate_m, "-1000..1000 m");
+}
+
 Mat3 read_rotation(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence() || n.size() != 3) r.fail(n, key, "must be 3 rows of 3 numbers");
   Mat3 R;
@@ -49,8 +63,8 @@ Grid read_grid(const YamlReader& r, const YAML::Node& g, const std::string& key)
     const YAML::Node v = r.need(g, key, name);
     const std::string k = key + "." + name;
     if (!v.IsSequence() || v.size() != 3) r.fail(v, k, "must be [from, to, count]");
-    a = r.number(v[0], k + "[0]");
-    b = r.number(v[1], k + "[1]");
+    a = read_coordinate(r, v[0], k + "[0]");
+    b = read_coordinate(r, v[1], k + "[1]");
     n = read_int(r, v[2], k + "[2]", 1, 1001);
     if (n > 1 && !(a < b)) r.fail(v, k, "from must be below to", "from < to, or count 1");
   };
@@ -94,8 +108,9 @@ Study parse_study(const std::string& text, const std::string& file) {
   }
   if (const YAML::Node t = root["tool"]) {
     r.only_keys(t, "tool", {"position_m", "rpy_deg"});
-    st.robot.tool = Pose{rotation_from_rpy(r.vector<3>(r.need(t, "tool", "rpy_deg"), "tool.rpy_deg") * kDeg),
-                         r.vector<3>(r.need(t, "tool", "position_m"), "tool.position_m")};
+    const Vec3 tp = r.vector<3>(r.need(t, "tool", "position_m"), "tool.position_m");
+    if (tp.cwiseAbs().maxCoeff() > 10.0) r.fail(t["position_m"], "tool.position_m", "out of range", "|x|, |y|, |z| <= 10 m");
+    st.robot.tool = Pose{rotation_from_rpy(r.vector<3>(r.need(t, "tool", "rpy_deg"), "tool.rpy_deg") * kDeg), tp};
     st.robot.has_tool = true;
   }
 
@@ -105,8 +120,8 @@ Study parse_study(const std::string& text, const std::string& file) {
   r.only_keys(pn, "path", {"type", "start_m", "end_m", "points", "step_m", "waypoints_m", "rpy_deg_per_waypoint"});
   const std::string type = r.text(r.need(pn, "path", "type"), "path.type");
   if (type == "line") {
-    const Vec3 a = r.vector<3>(r.need(pn, "path", "start_m"), "path.start_m");
-    const Vec3 b = r.vector<3>(r.need(pn, "path", "end_m"), "path.end_m");
+    const Vec3 a = read_position(r, r.need(pn, "path", "start_m"), "path.start_m");
+    const Vec3 b = read_position(r, r.need(pn, "path", "end_m"), "path.end_m");
     int n = 0;
     if (pn["points"] && pn["step_m"]) r.fail(pn, "path", "give points or step_m, not both");
     if (pn["points"]) {
@@ -119,12 +134,21 @@ Study parse_study(const std::string& text, const std::string& file) {
       r.fail(pn, "path.points", "missing", "points: N or step_m: S");
     }
     if (n > 1 && (b - a).norm() == 0.0) r.fail(pn, "path.end_m", "equals start_m: a zero-length line needs points: 1");
+    if (n > 1 && (b - a).norm() / (n - 1) < 1e-9)
+      r.fail(pn, "path", "points closer than 1e-9 m apart", "(end_m - start_m) / (points - 1) >= 1e-9 m");
     st.path = line_path(a, b, n, read_orientation(r, on, "orientation"));
   } else if (type == "waypoints") {
     const YAML::Node w = r.need(pn, "path", "waypoints_m");
     if (!w.IsSequence() || w.size() == 0) r.fail(w, "path.waypoints_m", "must be a non-empty list of [x, y, z]");
     std::vector<Vec3> pts;
-    for (size_t i = 0; i < w.size(); ++i) pts.push_back(r.vector<3>(w[i], "path.waypoints_m[" + std::to_string(i) + "]"));
+    for (size_t i = 0; i < w.size(); ++i) {
+      pts.push_back(read_position(r, w[i], "path.waypoints_m[" + std::to_string(i) + "]"));
+      // A repeated point leaves the direction of travel (metrics M, c_tot)
+      // and the time between the points (joint speeds) undefined.
+      if (i > 0 && (pts[i] - pts[i - 1]).norm() < 1e-9)
+        r.fail(w[i], "path.waypoints_m[" + std::to_string(i) + "]", "repeats the previous waypoint: a zero-length segment",
+               "consecutive waypoints at least 1e-9 m apart");
+    }
     std::vector<Mat3> rots(pts.size(), Mat3::Identity());
     if (const YAML::Node per = pn["rpy_deg_per_waypoint"]) {
       if (!per.IsSequence() || per.size() != pts.size())
@@ -225,8 +249,8 @@ Study parse_study(const std::string& text, const std::string& file) {
   // Profile.
   const YAML::Node pf = r.need(root, "", "profile");
   r.only_keys(pf, "profile", {"x_m", "z_m", "psi_deg"});
-  st.profile_x_m = r.number(r.need(pf, "profile", "x_m"), "profile.x_m");
-  st.profile_z_m = r.number(r.need(pf, "profile", "z_m"), "profile.z_m");
+  st.profile_x_m = read_coordinate(r, r.need(pf, "profile", "x_m"), "profile.x_m");
+  st.profile_z_m = read_coordinate(r, r.need(pf, "profile", "z_m"), "profile.z_m");
   if (pf["psi_deg"])
     for (double a : read_angles_deg(r, pf["psi_deg"], "profile.psi_deg")) st.profile_psi.push_back(st.to_swivel_psi(a));
 
@@ -280,11 +304,9 @@ Study load_study(const std::string& spec) {
   std::string path = spec;
   if (spec == "seed000") path = asset_dir() + "/studies/seed000_thin_wall.yaml";
   if (spec == "seed001") path = asset_dir() + "/studies/seed001_pose.yaml";
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ":0: (file): cannot open study file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_study(ss.str(), path);
+  const std::optional<std::string> text = read_input_file(path, "study file");
+  if (!text) throw InputError(one_line(path) + ":0: (file): cannot open study file");
+  return parse_study(*text, path);
 }
 
 }  // namespace swivel

@@ -5,6 +5,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -12,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "analysis/input_error.hpp"
+#include "analysis/one_line.hpp"
 
 namespace swivel {
 
@@ -24,13 +28,14 @@ struct YamlReader {
     std::ostringstream os;
     os << file << ":" << (at.Mark().line >= 0 ? at.Mark().line + 1 : 1) << ": " << key << ": " << problem;
     if (!allowed.empty()) os << " (allowed: " << allowed << ")";
-    throw InputError(os.str());
+    throw InputError(one_line(os.str(), 2000));
   }
 
   void only_keys(const YAML::Node& map, const std::string& where, const std::set<std::string>& keys) const {
     if (!map.IsMap()) fail(map, where, "must be a mapping");
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(kv.first, where.empty() ? "(key)" : where, "a key must be a plain name");
+      const std::string k = kv.first.Scalar();
       if (!keys.count(k)) {
         std::string allowed;
         for (const auto& a : keys) allowed += (allowed.empty() ? "" : ", ") + a;
@@ -58,6 +63,13 @@ struct YamlReader {
     return v;
   }
 
+  // A number in [lo, hi]; `allowed` names the range with its unit.
+  double in_range(const YAML::Node& n, const std::string& key, double lo, double hi, const std::string& allowed) const {
+    const double v = number(n, key);
+    if (!(v >= lo && v <= hi)) fail(n, key, "out of range, got " + n.Scalar(), allowed);
+    return v;
+  }
+
   std::string text(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) fail(n, key, "must be a string");
     return n.Scalar();
@@ -73,12 +85,30 @@ struct YamlReader {
 };
 
 
+// The whole text of an input file, or nullopt when it cannot be opened. A
+// directory or a file over 16 MiB (a device such as /dev/zero never ends)
+// is an InputError "PATH:0: (file): problem".
+inline std::optional<std::string> read_input_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(one_line(path) + ":0: (file): is a directory, not a " + what);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  constexpr size_t kMaxBytes = size_t(16) << 20;
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, size_t(in.gcount()));
+    if (text.size() > kMaxBytes) throw InputError(one_line(path) + ":0: (file): larger than 16 MiB, not a " + what);
+  }
+  return text;
+}
+
 // Parses YAML text; syntax errors become "FILE:LINE: (yaml): message".
 inline YAML::Node load_yaml(const std::string& text, const std::string& file) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": (yaml): " + e.msg);
+    throw InputError(one_line(file + ":" + std::to_string(e.mark.line + 1) + ": (yaml): " + e.msg, 2000));
   }
 }
 

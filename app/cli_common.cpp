@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/input_error.hpp"
+#include "analysis/one_line.hpp"
 #include "analysis/rotation.hpp"
 
 namespace swivel::cli {
@@ -25,7 +26,7 @@ double CommonArgs::angle_out(double v) const { return deg ? v * 180.0 / kPi : v;
 PsiReference CommonArgs::reference() const {
   if (psi_ref == "shimizu") return PsiReference::Shimizu;
   if (psi_ref == "seed001") return PsiReference::Seed001;
-  throw InputError("--psi-ref: unknown reference '" + psi_ref + "' (allowed: shimizu, seed001)");
+  throw InputError("--psi-ref: unknown reference '" + one_line(psi_ref) + "' (allowed: shimizu, seed001)");
 }
 
 std::vector<double> parse_list(const std::string& option, const std::string& text, size_t count,
@@ -39,11 +40,14 @@ std::vector<double> parse_list(const std::string& option, const std::string& tex
     const double v = std::strtod(begin, &end);
     while (end && *end == ' ') ++end;
     if (item.empty() || end == begin || *end != '\0')
-      throw InputError(option + ": '" + item + "' is not a number (allowed: " + allowed + ")");
-    if (!std::isfinite(v)) throw InputError(option + ": '" + item + "' is not finite (allowed: " + allowed + ")");
+      throw InputError(option + ": '" + one_line(item) + "' is not a number (allowed: " + allowed + ")");
+    if (!std::isfinite(v)) throw InputError(option + ": '" + one_line(item) + "' is not finite (allowed: " + allowed + ")");
     out.push_back(v);
   }
-  if (!text.empty() && text.back() == ',') out.push_back(NAN);  // trailing comma: count mismatch below
+  // "1,2," would read as two numbers: an error, never a NaN in the result.
+  if (!text.empty() && text.back() == ',')
+    throw InputError(option + ": expected " + std::to_string(count) +
+                     " comma-separated numbers, got an empty one after the last comma (allowed: " + allowed + ")");
   if (out.size() != count)
     throw InputError(option + ": expected " + std::to_string(count) + " comma-separated numbers, got " +
                      std::to_string(out.size()) + " (allowed: " + allowed + ")");
@@ -53,7 +57,11 @@ std::vector<double> parse_list(const std::string& option, const std::string& tex
 Joints parse_joints(const std::string& option, const std::string& text, const CommonArgs& common) {
   const auto v = parse_list(option, text, 7, std::string("Q1,...,Q7 in ") + common.unit());
   Joints q;
-  for (int i = 0; i < 7; ++i) q[i] = common.angle_in(v[i]);
+  for (int i = 0; i < 7; ++i) {
+    q[i] = common.angle_in(v[i]);
+    // 1e308 deg is a finite number but an infinite angle in rad.
+    if (!std::isfinite(q[i])) throw InputError(option + ": Q" + std::to_string(i + 1) + " is out of range (allowed: finite angles)");
+  }
   return q;
 }
 
@@ -68,6 +76,8 @@ Pose PoseArgs::pose(const CommonArgs& common) const {
   Pose pose;
   const auto p = parse_list("--position", position, 3, "X,Y,Z in m");
   pose.p = Vec3(p[0], p[1], p[2]);
+  // Far beyond any arm, and squares stay finite (1e308 would overflow the reach test to Inf).
+  if (pose.p.cwiseAbs().maxCoeff() > 1e3) throw InputError("--position: out of range (allowed: |X|, |Y|, |Z| <= 1000 m)");
   if (!rotation.empty()) {
     const auto r = parse_list("--rotation", rotation, 9, "R11,R12,R13,R21,...,R33, a rotation matrix");
     Mat3 R;
@@ -79,7 +89,9 @@ Pose PoseArgs::pose(const CommonArgs& common) const {
     pose.R = svd.matrixU() * svd.matrixV().transpose();
   } else if (!rpy.empty()) {
     const auto a = parse_list("--rpy", rpy, 3, std::string("ROLL,PITCH,YAW in ") + common.unit());
-    pose.R = rotation_from_rpy(Vec3(common.angle_in(a[0]), common.angle_in(a[1]), common.angle_in(a[2])));
+    const Vec3 rpy_rad(common.angle_in(a[0]), common.angle_in(a[1]), common.angle_in(a[2]));
+    if (!rpy_rad.allFinite()) throw InputError("--rpy: an angle is out of range (allowed: finite angles)");
+    pose.R = rotation_from_rpy(rpy_rad);
   } else {
     throw InputError("--rotation: missing (allowed: --rotation R11,...,R33 or --rpy R,P,Y)");
   }
@@ -89,7 +101,7 @@ Pose PoseArgs::pose(const CommonArgs& common) const {
 void parse_size(const std::string& text, int min_side, int& w, int& h) {
   const auto x = text.find('x');
   auto bad = [&] {
-    throw InputError("--size: '" + text + "' is not a size (allowed: WxH, " + std::to_string(min_side) +
+    throw InputError("--size: '" + one_line(text) + "' is not a size (allowed: WxH, " + std::to_string(min_side) +
                      "..8192 pixels each, e.g. 1280x720)");
   };
   if (x == std::string::npos || x == 0 || x + 1 >= text.size()) bad();
@@ -108,7 +120,7 @@ void parse_size(const std::string& text, int min_side, int& w, int& h) {
 std::vector<int> parse_gc(const std::string& text) {
   if (text == "all") return {0, 1, 2, 3, 4, 5, 6, 7};
   if (text.size() == 1 && text[0] >= '0' && text[0] <= '7') return {text[0] - '0'};
-  throw InputError("--gc: '" + text + "' is not a configuration (allowed: 0..7 or all)");
+  throw InputError("--gc: '" + one_line(text) + "' is not a configuration (allowed: 0..7 or all)");
 }
 
 double finite(double v, const char* what) {

@@ -31,6 +31,11 @@ struct GuiArgs {
   int path_point = -1;
   std::string camera;
   bool no_shadows = false;
+  bool full_detail = false;
+  std::string snapshot_prefix = "swivel_window";
+  std::string layout_file;
+  std::string direction;
+  double priority = 0.5;
 };
 
 int run_gui(const GuiArgs& a) {
@@ -41,6 +46,8 @@ int run_gui(const GuiArgs& a) {
   wo.screenshot = a.screenshot;
   wo.frames = a.frames;
   wo.benchmark_frames = a.benchmark_frames;
+  wo.snapshot_prefix = a.snapshot_prefix;
+  wo.layout_file = a.layout_file;
   if (a.gc < 0 || a.gc > 7) throw InputError("--gc: " + std::to_string(a.gc) + " (allowed: 0..7)");
   if (!std::isfinite(a.psi)) throw InputError("--psi: not a finite number");
 
@@ -67,6 +74,15 @@ int run_gui(const GuiArgs& a) {
   s.psi = wrap_angle(a.common.angle_in(a.psi));
   s.gc = a.gc;
   s.shadows = !a.no_shadows;
+  s.full_detail = a.full_detail;
+  if (!a.direction.empty()) {
+    const auto u = parse_list("--direction", a.direction, 3, "UX,UY,UZ");
+    const Vec3 v(u[0], u[1], u[2]);
+    if (!(v.norm() > 1e-12)) throw InputError("--direction: the zero vector has no direction");
+    s.k_u_direction = s.k_u_typed = v.normalized();
+  }
+  if (!(a.priority >= 0 && a.priority <= 1)) throw InputError("--priority: " + std::to_string(a.priority) + " (allowed: 0..1)");
+  s.priority = a.priority;
 
   gui::GuiModel m = gui::load_model(a.common.robot, a.study, a.urdf, a.mesh_root, a.common.reference());
   if (!a.psi_given) s.psi = gui::feasible_start_psi(m, s);
@@ -93,7 +109,8 @@ void add_gui_command(CLI::App& app, Action& action) {
       "  swivel gui --study seed000 --urdf ../shared/robots/iiwa7/iiwa7.urdf\n"
       "  xvfb-run -a -s \"-screen 0 1600x1000x24\" swivel gui --screenshot gui.png --frames 5\n"
       "  swivel gui --size 1280x720 --benchmark-frames 300   # frame rate and psi update time\n"
-      "Mouse in the 3D view: left drag orbits, right (or middle) drag pans, the wheel zooms; R resets the view.");
+      "Mouse in the 3D view: left drag orbits, right (or middle) drag pans, the wheel zooms; R resets the view;\n"
+      "F12 writes the window to PREFIX_NNN.png (--snapshot-prefix).");
   auto a = std::make_shared<GuiArgs>();
   a->common.add_to(*cmd, true);
   cmd->add_option("--study", a->study, "study file (or seed000, seed001): path playback along its plan");
@@ -113,6 +130,14 @@ void add_gui_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--path-point", a->path_point, "start: follow the plan at this path point (with --study)");
   cmd->add_option("--camera", a->camera, "start: AZ,EL of the view in degrees");
+  cmd->add_option("--snapshot-prefix", a->snapshot_prefix, "F12 in the window writes PREFIX_NNN.png")
+      ->capture_default_str();
+  cmd->add_option("--layout-file", a->layout_file,
+                  "keep this file listing the controls' screen rectangles and the state (for scripted clicks)");
+  cmd->add_option("--direction", a->direction, "start: the k_u direction UX,UY,UZ (normalised; default 1,0,0)");
+  cmd->add_option("--priority", a->priority, "start: the priority p of c_TOT, 0..1")->capture_default_str();
+  cmd->add_flag("--full-detail", a->full_detail,
+                "start with the 3D view drawing the full link meshes (default: simplified to about a pixel)");
   cmd->add_flag("--no-shadows", a->no_shadows, "start with the 3D view's shadows off (faster under llvmpipe)");
   cmd->callback([&action, a, cmd] {
     a->psi_given = cmd->count("--psi") > 0;

@@ -42,7 +42,7 @@ void print_ellipsoid(const char* title, const ManipEllipsoid<N>& e) {
   std::printf("%s: yoshikawa %.6g, sigma_min/sigma_max %.6g\n", title, e.yoshikawa, e.inverse_condition);
   for (int i = 0; i < N; ++i) {
     std::printf("  sigma%d %10.6f  force %10s  along (", i + 1, e.sigma[i],
-                std::isinf(e.force[i]) ? "inf" : std::to_string(e.force[i]).c_str());
+                std::isinf(e.force[i]) ? "unbounded" : std::to_string(e.force[i]).c_str());  // singular direction
     for (int k = 0; k < N; ++k) std::printf("%s%9.6f", k ? ", " : "", e.axes(k, i));
     std::printf(")\n");
   }

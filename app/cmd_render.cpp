@@ -8,6 +8,7 @@
 #include "analysis/ik.hpp"
 #include "analysis/input_error.hpp"
 #include "analysis/kinematics.hpp"
+#include "analysis/placement.hpp"
 #include "analysis/robot_file.hpp"
 #include "analysis/study.hpp"
 #include "analysis/study_results.hpp"
@@ -32,7 +33,10 @@ struct RenderArgs {
   std::string urdf, mesh_root;
   std::string output;
   std::string study;
-  int frames = 0;
+  int frames = -1;      // -1: not given (one image at --path-point)
+  int path_point = 0;   // with --study and no --frames; negative: from the end
+  int arc_circles = 12;
+  double robot_opacity = 1.0;
   int spp = 4;
 };
 
@@ -89,6 +93,35 @@ OverlayData overlays_at(const Robot& robot, const Joints& q, PsiReference ref, c
   return data;
 }
 
+// The study's path at its profile placement; when that has no plan (seed
+// 000's own placement is out of the arm's reach for part of the path), at
+// the best placement of the study's placement search, as the report does
+// (StudyResults::best_profile, analysis/study_results.cpp), with a note.
+ProfileResults planned_profile(const Study& st) {
+  ProfileResults pr = profile_at(st, st.profile_x_m, st.profile_z_m);
+  if (pr.plan.found && !pr.plan.steps.empty()) return pr;
+  const std::string why = pr.plan.why.empty() ? "no plan" : pr.plan.why;
+  if (!st.has_placement)
+    throw InputError("--study: " + st.file + ": no feasible plan along the path (" + why + ")");
+  PlannerSettings coarse = st.planner;
+  coarse.resolution_rad = st.placement_resolution_rad;
+  const Placement pl = best_placement(st.robot, st.path, st.configurations, st.reference, st.metric, coarse,
+                                      st.placement_grid, st.placement_lambda);
+  if (pl.best >= 0) {
+    const Grid& g = pl.grid;
+    ProfileResults best = profile_at(st, g.x(pl.best % g.nx), g.z(pl.best / g.nx));
+    if (best.plan.found && !best.plan.steps.empty()) {
+      std::fprintf(stderr,
+                   "swivel render: note: %s: no feasible plan at the profile placement x = %.3f m, z = %.3f m (%s); "
+                   "drawing the best placement x = %.3f m, z = %.3f m instead\n",
+                   st.name.c_str(), pr.x_m, pr.z_m, why.c_str(), best.x_m, best.z_m);
+      return best;
+    }
+  }
+  throw InputError("--study: " + st.file + ": no feasible plan along the path (" + why +
+                   "), nor at any cell of the placement search");
+}
+
 int run_render(const RenderArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   int width = 0, height = 0;
@@ -97,31 +130,54 @@ int run_render(const RenderArgs& a) {
   opt.overlays = parse_overlays(a.overlays);
   opt.camera = parse_camera(a.camera);
   opt.aspect = double(width) / height;
+  if (!(a.robot_opacity >= 0.05 && a.robot_opacity <= 1.0))
+    throw InputError("--robot-opacity: " + std::to_string(a.robot_opacity) + " out of range (allowed: 0.05..1)");
+  opt.robot_opacity = a.robot_opacity;
   if (a.backend != "embree" && a.backend != "gl")
     throw InputError("--backend: unknown backend '" + a.backend + "' (allowed: embree, gl)");
   if (a.spp < 1 || a.spp > 64) throw InputError("--spp: " + std::to_string(a.spp) + " out of range (allowed: 1..64)");
   check_output(a.output);
   const PsiReference ref = a.common.reference();
   const bool study_mode = !a.study.empty();
-  if (a.frames != 0 && !study_mode) throw InputError("--frames: only with --study");
-  if (study_mode && (a.frames < 1 || a.frames > 10000))
+  if (a.frames != -1 && !study_mode) throw InputError("--frames: only with --study");
+  const bool sequence = study_mode && a.frames != -1;
+  if (sequence && (a.frames < 1 || a.frames > 10000))
     throw InputError("--frames: " + std::to_string(a.frames) + " (allowed: 1..10000 with --study)");
+  if (a.path_point != 0 && !study_mode) throw InputError("--path-point: only with --study");
+  if (a.path_point != 0 && sequence) throw InputError("--path-point: not with --frames (the frames follow the whole path)");
+  if (a.arc_circles < 1 || a.arc_circles > 1000)
+    throw InputError("--arc-circles: " + std::to_string(a.arc_circles) + " out of range (allowed: 1..1000)");
+  const OverlaySet& ov = opt.overlays;
+  const bool want_path_arcs = ov.path_arcs || ov.plan || ov.plan_optimum || ov.plan_constant;
   if (study_mode && (!a.q.empty() || !a.position.empty())) throw InputError("--study: give --study or --q/--position, not both");
 
   // The arm (or the study's frames) to draw.
   Robot robot;
   std::vector<Joints> qs;
   std::optional<PathOverlay> path;
+  std::optional<PathArcsOverlay> path_arcs;
   if (study_mode) {
     const Study st = load_study(a.study);
     robot = st.robot;
-    const ProfileResults pr = profile_at(st, st.profile_x_m, st.profile_z_m);
-    if (!pr.plan.found || pr.plan.steps.empty())
-      throw InputError("--study: " + st.file + ": no feasible plan along the path (" + pr.plan.why + ")");
+    const ProfileResults pr = planned_profile(st);
     const auto& steps = pr.plan.steps;
-    for (int i = 0; i < a.frames; ++i) {
-      const size_t k = a.frames == 1 ? 0 : static_cast<size_t>(std::lround(double(i) * (steps.size() - 1) / (a.frames - 1)));
+    const int n = static_cast<int>(steps.size());
+    if (sequence) {
+      for (int i = 0; i < a.frames; ++i) {
+        const size_t k = a.frames == 1 ? 0 : static_cast<size_t>(std::lround(double(i) * (steps.size() - 1) / (a.frames - 1)));
+        qs.push_back(steps[k].q);
+      }
+    } else {
+      const int k = a.path_point < 0 ? n + a.path_point : a.path_point;
+      if (k < 0 || k >= n)
+        throw InputError("--path-point: " + std::to_string(a.path_point) + " out of range (allowed: 0.." +
+                         std::to_string(n - 1) + ", or -1..-" + std::to_string(n) + " from the end)");
       qs.push_back(steps[k].q);
+    }
+    if (want_path_arcs) {
+      path_arcs = path_arcs_overlay(st, pr, a.arc_circles);
+      // Without --camera: a view the circles face (render/scene_builder.hpp).
+      if (a.camera.empty()) opt.camera = path_arcs_camera(*path_arcs, opt.camera);
     }
     PathOverlay p;
     for (const Pose& pose : pr.path.poses) p.points.push_back(pose.p);
@@ -153,6 +209,8 @@ int run_render(const RenderArgs& a) {
     }
   }
   if (opt.overlays.path && !path) std::cerr << "swivel render: note: --overlays path: a path needs --study\n";
+  if (want_path_arcs && !study_mode)
+    std::cerr << "swivel render: note: --overlays path-arcs/plan: the arcs along a path need --study\n";
 
   RobotVisual visual;
   if (!a.urdf.empty()) {
@@ -168,6 +226,7 @@ int run_render(const RenderArgs& a) {
   for (size_t i = 0; i < qs.size(); ++i) {
     data.push_back(overlays_at(robot, qs[i], ref, opt.overlays, i > 0));
     data.back().path = path;
+    data.back().path_arcs = path_arcs;
   }
   if (qs.size() > 1) {  // one camera for the whole sequence, framing every frame
     Bounds all;
@@ -183,7 +242,7 @@ int run_render(const RenderArgs& a) {
   std::vector<std::string> written;
   for (size_t i = 0; i < qs.size(); ++i) {
     const Image img = renderer->render(build_scene(visual, robot, qs[i], data[i], opt), rs);
-    const std::string out = study_mode ? numbered(a.output, static_cast<int>(i)) : a.output;
+    const std::string out = sequence ? numbered(a.output, static_cast<int>(i)) : a.output;
     try {
       write_png(out, img);
     } catch (const std::runtime_error& e) {
@@ -223,10 +282,17 @@ void add_render_command(CLI::App& app, Action& action) {
       "      --overlays all -o arm.png\n"
       "  swivel render --position 0.5,0,0.5 --rpy 3.14159,0,0 --psi 0.5 --gc 2 --camera -90,10,0 -o side.png\n"
       "  swivel render --study seed000 --frames 24 --overlays all,plate -o anim/frame.png\n"
+      "  swivel render --study seed001 --overlays path-arcs,plan,path,floor --path-point -1 -o end.png\n"
       "Overlays: elbow (elbow circle, psi marker, shoulder-elbow-wrist triangle), arcs (feasible psi arcs of the\n"
       "drawn configuration: green feasible, red not), ellipsoid (velocity manipulability), stiffness (compliance\n"
       "ellipsoid), path (the study's path and target frames), axes (base and flange frames), floor; all = every\n"
-      "one of these; plate (seed 000's thin wall and roller) only by name.");
+      "one of these; plate (seed 000's thin wall and roller) only by name. With --study, also by name only:\n"
+      "path-arcs (elbow circles at --arc-circles points along the path: blue where the plan's configuration is\n"
+      "within every joint limit, black where not), arc-groups (path-arcs with the infeasible part split: black\n"
+      "where an arm joint 1-4 is out, grey where only a wrist joint 5-7 is), plan (the plan's elbow curve, red,\n"
+      "a bead on each circle), plan-optimum (pointwise-optimum elbow curve, purple), plan-constant (best\n"
+      "constant psi, green). Without --camera these look at the face of the circles. A study whose profile\n"
+      "placement has no plan is drawn at its best placement.");
   auto a = std::make_shared<RenderArgs>();
   a->common.add_to(*cmd, true);
   cmd->add_option("--q", a->q, "joint angles Q1,...,Q7 (KUKA's signs)");
@@ -243,14 +309,24 @@ void add_render_command(CLI::App& app, Action& action) {
                   "AZ,EL,DIST: azimuth about z from +x and elevation in degrees, distance in m (0: frame the arm); "
                   "default -50,18,0");
   cmd->add_option("--overlays", a->overlays, "comma-separated overlays, all or none (see below)")->capture_default_str();
+  cmd->add_option("--robot-opacity", a->robot_opacity,
+                  "opacity of the arm, 0.05..1 (below 1 the overlays inside and behind it show)")
+      ->capture_default_str();
   cmd->add_option("--urdf", a->urdf, "draw the link meshes of this URDF (default: the built-in model)");
   cmd->add_option("--mesh-root", a->mesh_root, "folder for package:// and relative mesh paths of --urdf");
   cmd->add_option("--spp", a->spp, "samples per pixel (embree: rays; gl: MSAA)")->capture_default_str();
   cmd->add_option("-o,--output", a->output, "the PNG to write (with --study: FILE_0000.png, FILE_0001.png, ...)");
   cmd->add_option("--study", a->study,
-                  "study file (or seed000, seed001): N frames of the arm following the planned path at the study's "
-                  "profile placement, one camera for all");
-  cmd->add_option("--frames", a->frames, "number of frames with --study");
+                  "study file (or seed000, seed001): the arm on the planned path at the study's profile placement "
+                  "(or its best placement when that has no plan): one image at --path-point, or --frames N");
+  cmd->add_option("--frames", a->frames,
+                  "with --study: N frames following the plan, one camera for all, written FILE_0000.png, ...");
+  cmd->add_option("--path-point", a->path_point,
+                  "with --study and no --frames: the path point to draw the arm at (0 = first, -1 = last)")
+      ->capture_default_str();
+  cmd->add_option("--arc-circles", a->arc_circles,
+                  "with --study: elbow circles drawn along the path by path-arcs (evenly spaced, ends included)")
+      ->capture_default_str();
   cmd->callback([&action, a] { action = [a] { return run_render(*a); }; });
 }
 

@@ -1,14 +1,16 @@
 find_package(assimp REQUIRED)
 find_package(tinyxml2 REQUIRED)
+find_package(meshoptimizer REQUIRED)
 
 add_library(swivel_meshes
   mesh.cpp
   primitives.cpp
   mesh_import.cpp
+  mesh_simplify.cpp
   urdf.cpp
   robot_visual.cpp
   builtin_iiwa.cpp
   sdf_mesher.cpp
 )
 target_include_directories(swivel_meshes PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(swivel_meshes PUBLIC swivel_analysis PRIVATE assimp::assimp tinyxml2::tinyxml2)
+target_link_libraries(swivel_meshes PUBLIC swivel_analysis PRIVATE assimp::assimp tinyxml2::tinyxml2 meshoptimizer::meshoptimizer)

@@ -59,6 +59,8 @@ ImportedMesh import_mesh(const std::string& path, const Vec3f& scale, double cre
   TriangleMesh raw;
   collect(scene, scene->mRootNode, aiMatrix4x4(), raw, out.diffuse);
   if (raw.triangles.empty()) throw std::runtime_error("no triangles in the file");
+  for (const auto& p : raw.positions)
+    if (!p.allFinite()) throw std::runtime_error("a vertex is not finite (NaN or Inf)");
   for (auto& p : raw.positions) p = p.cwiseProduct(scale);
   if (scale.x() * scale.y() * scale.z() < 0)
     for (auto& t : raw.triangles) std::swap(t[1], t[2]);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "analysis/input_error.hpp"
+#include "analysis/one_line.hpp"
 #include "analysis/rotation.hpp"
 
 namespace swivel {
@@ -21,7 +22,7 @@ struct Reader {
   UrdfOptions options;
 
   [[noreturn]] void fail(int line, const std::string& key, const std::string& problem) const {
-    throw InputError(file + ":" + std::to_string(line) + ": " + key + ": " + problem);
+    throw InputError(one_line(file + ":" + std::to_string(line) + ": " + key + ": " + problem, 2000));
   }
 
   std::string attribute(const tinyxml2::XMLElement* e, const char* name, bool required = true) const {
@@ -157,12 +158,12 @@ Pose UrdfModel::link_pose(int i, const Joints& q) const {
   return T;
 }
 
-UrdfModel read_urdf(const std::string& path, const UrdfOptions& options) {
+namespace {
+
+UrdfModel read_document(tinyxml2::XMLDocument& doc, tinyxml2::XMLError loaded, const std::string& path,
+                        const UrdfOptions& options) {
   Reader rd{path, options};
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InputError("--urdf: cannot read '" + path + "' (no such file)");
-  tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+  if (loaded != tinyxml2::XML_SUCCESS)
     rd.fail(doc.ErrorLineNum(), "xml", std::string(doc.ErrorName()) + (doc.ErrorStr() ? std::string(" (") + doc.ErrorStr() + ")" : ""));
   const auto* robot = doc.FirstChildElement("robot");
   if (!robot) rd.fail(1, "robot", "no <robot> element: not a URDF");
@@ -264,6 +265,22 @@ UrdfModel read_urdf(const std::string& path, const UrdfOptions& options) {
     model.depth[i] = d;
   }
   return model;
+}
+
+}  // namespace
+
+UrdfModel read_urdf(const std::string& path, const UrdfOptions& options) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw InputError("--urdf: cannot read '" + path + "' (no such file)");
+  tinyxml2::XMLDocument doc;
+  const tinyxml2::XMLError loaded = doc.LoadFile(path.c_str());
+  return read_document(doc, loaded, path, options);
+}
+
+UrdfModel parse_urdf(const std::string& xml_text, const std::string& path, const UrdfOptions& options) {
+  tinyxml2::XMLDocument doc;
+  const tinyxml2::XMLError loaded = doc.Parse(xml_text.data(), xml_text.size());
+  return read_document(doc, loaded, path, options);
 }
 
 }  // namespace swivel

@@ -62,5 +62,8 @@ struct UrdfOptions {
 };
 
 UrdfModel read_urdf(const std::string& path, const UrdfOptions& options = {});
+// The same from URDF text in memory; `path` names it in error messages and
+// is where relative mesh paths are resolved from (meshes are not loaded).
+UrdfModel parse_urdf(const std::string& xml_text, const std::string& path, const UrdfOptions& options = {});
 
 }  // namespace swivel

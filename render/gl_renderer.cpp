@@ -1,11 +1,17 @@
 #include "render/gl_renderer.hpp"
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
+#include "meshes/mesh_simplify.hpp"
 #include "render/gl_api.hpp"
 #include "render/osmesa_context.hpp"
 #include "render/shading.hpp"
@@ -130,6 +136,19 @@ float shadow_term() {
   return texture(u_shadow_map, vec3(p.xy, p.z - 0.0004));
 }
 void main() {
+#ifdef FLOOR
+  // The floor's own program (u_flat surfaces): only the fade, the grid and
+  // the key light's shadow vary over it.
+  vec3 albedo = u_albedo;
+  float alpha = u_opacity;
+  if (u_fade_end > u_fade_start) alpha *= 1.0 - smoothstep(u_fade_start, u_fade_end, length(v_world.xy));
+  if (u_grid_spacing > 0.0) {
+    vec2 fw = fwidth(v_world.xy);
+    float a = line_coverage(v_world.x, fw.x), b = line_coverage(v_world.y, fw.y);
+    albedo = mix(albedo, u_grid_albedo, a + b - a * b);
+  }
+  frag = vec4(albedo * (u_flat_key * (u_shadows ? shadow_term() : 1.0) + u_flat_rest), alpha);
+#else
   vec3 v = normalize(u_eye - v_world);
   vec3 ng = normalize(cross(dFdx(v_world), dFdy(v_world)));
   if (dot(ng, v) < 0.0) ng = -ng;
@@ -164,6 +183,7 @@ void main() {
     c += u_ambient * albedo * mix(u_ground, u_sky, up);
   }
   frag = vec4(max(c, vec3(0.0)), alpha);  // linear: the sRGB framebuffer encodes and blends in linear light
+#endif
 }
 )";
 
@@ -197,13 +217,19 @@ void main() { frag = vec4(mix(u_top, u_bottom, v_t), 1.0); }
 
 // FXAA (Lottes 2009, the "PC console" variant): one pass over the
 // single-sampled image, blurring along edges found from luma; reads linear
-// light from the sRGB texture, writes encoded sRGB.
+// light from the sRGB texture. Into an sRGB target (the GUI's view buffer,
+// render()'s output) it writes linear light and GL_FRAMEBUFFER_SRGB
+// encodes, as every other pass does; into any other target (u_encode) it
+// encodes itself. (Measured under llvmpipe: the two cost the same, and so
+// does a plain copy of the texture: the pass's time is not its arithmetic.)
 const char* kFxaaFs = R"(#version 330 core
 uniform sampler2D u_color;
 uniform vec2 u_texel;
+uniform bool u_encode;
 out vec4 frag;
 float luma(vec3 c) { return sqrt(dot(c, vec3(0.299, 0.587, 0.114))); }
 vec3 to_srgb(vec3 c) {
+  if (!u_encode) return c;
   c = clamp(c, 0.0, 1.0);
   return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
@@ -230,12 +256,33 @@ void main() {
 }
 )";
 
+// The finished image (out_texture, sRGB) into a target, pixel for pixel:
+// what the GUI puts into its window each frame. Under llvmpipe this costs
+// a fraction of the FXAA pass, whose every pixel pays for all its taps
+// (the shader runs on pixel blocks, both sides of the edge test).
+const char* kCopyFs = R"(#version 330 core
+uniform sampler2D u_color;
+uniform bool u_encode;
+out vec4 frag;
+void main() {
+  vec3 c = texelFetch(u_color, ivec2(gl_FragCoord.xy), 0).rgb;
+  if (u_encode) {
+    c = clamp(c, 0.0, 1.0);
+    c = mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+  }
+  frag = vec4(c, 1.0);
+}
+)";
+
 }  // namespace
 
 struct GlSceneRenderer::Impl {
   GlApi gl;
-  GLuint scene_prog = 0, depth_prog = 0, bg_prog = 0, empty_vao = 0;
-  std::unordered_map<std::string, GLint> loc;  // scene program uniforms
+  // The scene's programs: [0] every surface, [1] flat floors (FLOOR defined).
+  GLuint scene_progs[2] = {0, 0};
+  GLuint depth_prog = 0, bg_prog = 0, empty_vao = 0;
+  std::unordered_map<std::string, GLint> loc[2];  // their uniforms
+  int cur = 0;                                     // the one in use
   GLint depth_model = -1, depth_lvp = -1, bg_top = -1, bg_bottom = -1;
   GLint max_samples = 1;
 
@@ -253,16 +300,48 @@ struct GlSceneRenderer::Impl {
 
   // Framebuffers, rebuilt when the size or sample count changes.
   int fb_w = 0, fb_h = 0, fb_samples = -1;
+  bool out_current = false;  // out_texture holds the last draw()'s FXAA image (present())
   // samples > 0: multisampled renderbuffers; 0: a colour texture that the
   // FXAA pass reads.
-  GLuint ms_fbo = 0, ms_color = 0, ms_depth = 0, out_fbo = 0, out_color = 0, ss_texture = 0;
+  GLuint ms_fbo = 0, ms_color = 0, ms_depth = 0, out_fbo = 0, out_texture = 0, ss_texture = 0;
   GLuint fxaa_prog = 0;
-  GLint fxaa_color = -1, fxaa_texel = -1;
+  GLint fxaa_color = -1, fxaa_texel = -1, fxaa_encode = -1;
+  GLuint copy_prog = 0;
+  GLint copy_color = -1, copy_encode = -1;
+  // Outside GlApi's table: whether a target framebuffer encodes sRGB.
+  PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC get_attachment = nullptr;
   static constexpr int kShadowSize = 1536;
+  // Meshes from this size up are drawn simplified when draw() is
+  // asked for one (the link meshes; overlays are far smaller).
+  static constexpr size_t kLodMinTriangles = 4000;
   // What the shadow map was last drawn for: casters and key light unchanged
   // (the camera orbiting) reuse it.
   std::vector<float> shadow_key;
   GLuint shadow_fbo = 0, shadow_tex = 0;
+
+  // SWIVEL_GL_PASS_TIMES=1: glFinish after each pass and sum its wall time
+  // (the finishes serialise llvmpipe's threads: for profiling only).
+  enum Pass { kSetup, kShadow, kBackground, kOpaque, kFloor, kTranslucent, kResolve, kPassCount };
+  bool profile = std::getenv("SWIVEL_GL_PASS_TIMES") != nullptr;
+  std::array<double, kPassCount> pass_ms{}, pass_cpu_ms{};
+  double cpu_t0 = 0;
+  static double cpu_now_ms() {  // all threads of the process (llvmpipe's included)
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+  }
+  int profiled = 0, frames_seen = 0;
+  std::chrono::steady_clock::time_point pass_t0;
+  void mark(Pass p) {
+    if (!profile) return;
+    gl.Finish();
+    const auto now = std::chrono::steady_clock::now();
+    pass_ms[p] += std::chrono::duration<double, std::milli>(now - pass_t0).count();
+    pass_t0 = now;
+    const double c = cpu_now_ms();
+    pass_cpu_ms[p] += c - cpu_t0;
+    cpu_t0 = c;
+  }
 
   GLuint compile(GLenum type, const char* src) {
     GLuint s = gl.CreateShader(type);
@@ -299,15 +378,31 @@ struct GlSceneRenderer::Impl {
   }
 
   GLint u(const char* name) {
-    auto it = loc.find(name);
-    if (it != loc.end()) return it->second;
-    const GLint l = gl.GetUniformLocation(scene_prog, name);
-    loc[name] = l;
+    auto it = loc[cur].find(name);
+    if (it != loc[cur].end()) return it->second;
+    const GLint l = gl.GetUniformLocation(scene_progs[cur], name);
+    loc[cur][name] = l;
     return l;
+  }
+  void use_scene_program(int which) {
+    cur = which;
+    gl.UseProgram(scene_progs[which]);
+  }
+
+  // Whether framebuffer `fbo`'s colour attachment stores sRGB (0, the
+  // window's: asked as not, the shader then encodes).
+  bool srgb_target(GLuint fbo) {
+    if (fbo == 0 || !get_attachment) return false;
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    GLint enc = GL_LINEAR;
+    get_attachment(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, &enc);
+    return enc == GL_SRGB;
   }
 
   void init() {
-    scene_prog = link(kSceneVs, kSceneFs);
+    scene_progs[0] = link(kSceneVs, kSceneFs);
+    const std::string floor_fs = std::string(kSceneFs).replace(std::string(kSceneFs).find('\n') + 1, 0, "#define FLOOR\n");
+    scene_progs[1] = link(kSceneVs, floor_fs.c_str());
     depth_prog = link(kDepthVs, kDepthFs);
     bg_prog = link(kBackgroundVs, kBackgroundFs);
     depth_model = gl.GetUniformLocation(depth_prog, "u_model");
@@ -317,6 +412,10 @@ struct GlSceneRenderer::Impl {
     fxaa_prog = link(kBackgroundVs, kFxaaFs);
     fxaa_color = gl.GetUniformLocation(fxaa_prog, "u_color");
     fxaa_texel = gl.GetUniformLocation(fxaa_prog, "u_texel");
+    fxaa_encode = gl.GetUniformLocation(fxaa_prog, "u_encode");
+    copy_prog = link(kBackgroundVs, kCopyFs);
+    copy_color = gl.GetUniformLocation(copy_prog, "u_color");
+    copy_encode = gl.GetUniformLocation(copy_prog, "u_encode");
     gl.GenVertexArrays(1, &empty_vao);
     gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     // Shadow map: a depth texture compared in the shader (sampler2DShadow).
@@ -350,18 +449,19 @@ struct GlSceneRenderer::Impl {
     if (out_fbo) gl.DeleteFramebuffers(1, &out_fbo);
     if (ms_color) gl.DeleteRenderbuffers(1, &ms_color);
     if (ms_depth) gl.DeleteRenderbuffers(1, &ms_depth);
-    if (out_color) gl.DeleteRenderbuffers(1, &out_color);
+    if (out_texture) gl.DeleteTextures(1, &out_texture);
     if (ss_texture) gl.DeleteTextures(1, &ss_texture);
-    ms_fbo = out_fbo = ms_color = ms_depth = out_color = ss_texture = 0;
+    ms_fbo = out_fbo = ms_color = ms_depth = out_texture = ss_texture = 0;
   }
 
   ~Impl() {
     for (auto& [k, m] : meshes) release_mesh(m);
+    for (auto& [k, m] : lods) release_mesh(m);
     release_framebuffers();
     if (shadow_fbo) gl.DeleteFramebuffers(1, &shadow_fbo);
     if (shadow_tex) gl.DeleteTextures(1, &shadow_tex);
     if (empty_vao) gl.DeleteVertexArrays(1, &empty_vao);
-    for (GLuint p : {scene_prog, depth_prog, bg_prog, fxaa_prog})
+    for (GLuint p : {scene_progs[0], scene_progs[1], depth_prog, bg_prog, fxaa_prog, copy_prog})
       if (p) gl.DeleteProgram(p);
   }
 
@@ -375,8 +475,43 @@ struct GlSceneRenderer::Impl {
       release_mesh(it->second);
       meshes.erase(it);
     }
-    GpuMesh g;
+    GpuMesh g = make_gpu(*mesh);
     g.owner = mesh;
+    return meshes.emplace(mesh.get(), g).first->second;
+  }
+
+  // The simplification of `mesh` within error_m (meshes/mesh_simplify.hpp),
+  // made once per mesh and error bound.
+  struct LodKey {
+    const TriangleMesh* mesh;
+    float error_m;
+    bool operator==(const LodKey& o) const { return mesh == o.mesh && error_m == o.error_m; }
+  };
+  struct LodHash {
+    size_t operator()(const LodKey& k) const { return std::hash<const void*>()(k.mesh) ^ std::hash<float>()(k.error_m); }
+  };
+  std::unordered_map<LodKey, GpuMesh, LodHash> lods;
+  size_t triangles_drawn = 0;
+
+  const GpuMesh& upload_lod(const MeshPtr& mesh, float error_m) {
+    const LodKey key{mesh.get(), error_m};
+    auto it = lods.find(key);
+    if (it != lods.end() && it->second.owner.lock() == mesh) {
+      it->second.used = generation;
+      return it->second;
+    }
+    if (it != lods.end()) {
+      release_mesh(it->second);
+      lods.erase(it);
+    }
+    GpuMesh g = make_gpu(simplify_mesh(*mesh, error_m).mesh);
+    g.owner = mesh;
+    return lods.emplace(key, g).first->second;
+  }
+
+  GpuMesh make_gpu(const TriangleMesh& m) {
+    const TriangleMesh* mesh = &m;
+    GpuMesh g;
     g.used = generation;
     g.count = static_cast<GLsizei>(mesh->triangles.size() * 3);
     g.colored = !mesh->colors.empty();
@@ -402,7 +537,7 @@ struct GlSceneRenderer::Impl {
       gl.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, 9 * sizeof(float), reinterpret_cast<void*>(uintptr_t(a * 3 * sizeof(float))));
     }
     gl.BindVertexArray(0);
-    return meshes.emplace(mesh.get(), g).first->second;
+    return g;
   }
 
   void evict() {
@@ -410,6 +545,15 @@ struct GlSceneRenderer::Impl {
       if (it->second.used != generation) {
         release_mesh(it->second);
         it = meshes.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    // Clusterings stay while their mesh lives (zooming back reuses them).
+    for (auto it = lods.begin(); it != lods.end();) {
+      if (it->second.owner.expired()) {
+        release_mesh(it->second);
+        it = lods.erase(it);
       } else {
         ++it;
       }
@@ -445,12 +589,14 @@ struct GlSceneRenderer::Impl {
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("OpenGL: the multisampled framebuffer is incomplete");
-    gl.GenRenderbuffers(1, &out_color);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, out_color);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, w, h);
+    gl.GenTextures(1, &out_texture);
+    gl.BindTexture(GL_TEXTURE_2D, out_texture);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl.GenFramebuffers(1, &out_fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, out_fbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, out_color);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, out_texture, 0);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("OpenGL: the output framebuffer is incomplete");
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -477,11 +623,15 @@ struct GlSceneRenderer::Impl {
   // Σ over lights of I·c·max(0, n·l) for n = +z: the key light's and the others' (+ ambient).
   V3 flat_key = V3::Zero(), flat_rest = V3::Zero();
 
+  // A matte floor facing +z (the floor quad): constant lighting, its own program.
+  static bool flat_floor(const Instance& in, const GpuMesh& g) {
+    const Material& m = in.material;
+    return m.specular <= 0 && !m.unlit && g.closed == false && in.transform.linear().isIdentity(1e-6f) && is_floor(m);
+  }
+
   void set_material(const Instance& in, const GpuMesh& g) {
     const Material& m = in.material;
-    // A matte surface facing +z (the floor quad): constant lighting.
-    const bool flat = m.specular <= 0 && !m.unlit && g.closed == false && in.transform.linear().isIdentity(1e-6f) &&
-                      is_floor(m);
+    const bool flat = flat_floor(in, g);
     gl.Uniform1i(u("u_flat"), flat ? 1 : 0);
     if (flat) {
       gl.Uniform3f(u("u_flat_key"), flat_key.x(), flat_key.y(), flat_key.z());
@@ -506,21 +656,31 @@ struct GlSceneRenderer::Impl {
   }
 
   // Draws the scene into ms_fbo.
-  void draw_offscreen(const Scene& scene, const RenderSettings& s) {
+  void draw_offscreen(const Scene& scene, const RenderSettings& s, float lod_error_m = 0) {
     if (s.width <= 0 || s.height <= 0) throw std::runtime_error("OpenGL: empty image size");
     ++generation;
+    if (profile) {
+      gl.Finish();
+      pass_t0 = std::chrono::steady_clock::now();
+      cpu_t0 = cpu_now_ms();
+      if (++frames_seen == 2) pass_ms.fill(0), pass_cpu_ms.fill(0), profiled = 0;  // the first frame uploads (and simplifies): not counted
+      ++profiled;
+    }
     // llvmpipe offers 4× MSAA only, at about three times the cost of a
     // single-sampled frame; one sample gets FXAA instead.
     const int samples = std::clamp(s.samples_per_pixel, 1, std::max(1, int(max_samples)));
     framebuffers(s.width, s.height, samples > 1 ? samples : 0);
 
     std::vector<const GpuMesh*> gpu(scene.instances.size(), nullptr);
+    triangles_drawn = 0;
     std::vector<Bounds> wb(scene.instances.size());
     Bounds all, casters;
     for (size_t i = 0; i < scene.instances.size(); ++i) {
       const Instance& in = scene.instances[i];
       if (!in.mesh || in.mesh->empty()) continue;
       gpu[i] = &upload(in.mesh);
+      if (lod_error_m > 0 && in.mesh->triangle_count() >= kLodMinTriangles) gpu[i] = &upload_lod(in.mesh, lod_error_m);
+      triangles_drawn += gpu[i]->count / 3;
       wb[i] = world_bounds(gpu[i]->bounds, in.transform);
       all.add(wb[i]);
       if (in.material.casts_shadow && in.material.opacity >= 0.999f && !is_floor(in.material)) casters.add(wb[i]);
@@ -562,12 +722,13 @@ struct GlSceneRenderer::Impl {
       for (size_t i = 0; i < scene.instances.size(); ++i) {
         const Instance& in = scene.instances[i];
         if (!gpu[i] || !in.material.casts_shadow || in.material.opacity < 0.999f || is_floor(in.material)) continue;
-        const auto id = reinterpret_cast<uintptr_t>(in.mesh.get());
+        const auto id = reinterpret_cast<uintptr_t>(gpu[i]);
         key_now.push_back(static_cast<float>(id & 0xffffff));
         key_now.push_back(static_cast<float>(id >> 24 & 0xffffff));
         key_now.insert(key_now.end(), in.transform.data(), in.transform.data() + 16);
       }
     }
+    mark(kSetup);
     if (shadows && key_now != shadow_key) {
       shadow_key = key_now;
       gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
@@ -591,6 +752,7 @@ struct GlSceneRenderer::Impl {
       gl.Disable(GL_POLYGON_OFFSET_FILL);
     }
     if (!shadows) shadow_key.clear();
+    mark(kShadow);
 
     // Main pass into the multisampled sRGB framebuffer: shaders write linear
     // light, blending happens in linear light (as in the ray tracer).
@@ -609,8 +771,10 @@ struct GlSceneRenderer::Impl {
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthMask(GL_TRUE);
+    mark(kBackground);
 
-    gl.UseProgram(scene_prog);
+    for (int prog : {1, 0}) {  // the frame's uniforms, in both programs; [0] stays in use
+    use_scene_program(prog);
     gl.UniformMatrix4fv(u("u_view_proj"), 1, GL_FALSE, view_proj.data());
     gl.UniformMatrix4fv(u("u_light_view_proj"), 1, GL_FALSE, light_vp.data());
     gl.Uniform3f(u("u_key_dir"), key.x(), key.y(), key.z());
@@ -647,6 +811,7 @@ struct GlSceneRenderer::Impl {
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
     gl.Uniform1i(u("u_shadow_map"), 0);
+    }
 
     auto draw_opaque = [&](size_t i) {
       cull_if_closed(*gpu[i], scene.instances[i].transform);
@@ -676,11 +841,17 @@ struct GlSceneRenderer::Impl {
     auto depth_of = [&](size_t i) { return (wb[i].centre() - cb.eye).dot(cb.forward); };
     std::stable_sort(opaque.begin(), opaque.end(), [&](size_t a, size_t b) { return depth_of(a) < depth_of(b); });
     for (size_t i : opaque) draw_opaque(i);
+    mark(kOpaque);
     gl.Disable(GL_CULL_FACE);
     gl.Enable(GL_BLEND);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     gl.DepthMask(GL_FALSE);
-    for (size_t i : floors) draw_one(i);
+    for (size_t i : floors) {
+      use_scene_program(flat_floor(scene.instances[i], *gpu[i]) ? 1 : 0);
+      draw_one(i);
+    }
+    use_scene_program(0);
+    mark(kFloor);
     std::sort(translucent.begin(), translucent.end(), [&](size_t a, size_t b) {
       return (wb[a].centre() - cb.eye).dot(cb.forward) > (wb[b].centre() - cb.eye).dot(cb.forward);
     });
@@ -696,6 +867,7 @@ struct GlSceneRenderer::Impl {
     gl.Disable(GL_BLEND);
     gl.BindVertexArray(0);
     gl.Disable(GL_FRAMEBUFFER_SRGB);  // blits below copy the encoded bytes
+    mark(kTranslucent);
   }
 
   // Multisampled: resolve by a blit (the encoded bytes are copied). Single
@@ -706,31 +878,66 @@ struct GlSceneRenderer::Impl {
       gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
       gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     } else {
-      gl.BindFramebuffer(GL_FRAMEBUFFER, target);
-      gl.Viewport(0, 0, w, h);
-      gl.Disable(GL_DEPTH_TEST);
-      gl.UseProgram(fxaa_prog);
-      gl.ActiveTexture(GL_TEXTURE0);
-      gl.BindTexture(GL_TEXTURE_2D, ss_texture);
-      gl.Uniform1i(fxaa_color, 0);
-      gl.Uniform2f(fxaa_texel, 1.0f / w, 1.0f / h);
-      gl.BindVertexArray(empty_vao);
-      gl.DrawArrays(GL_TRIANGLES, 0, 3);
-      gl.BindVertexArray(0);
+      image_pass(target, w, h, fxaa_prog, ss_texture, fxaa_color, fxaa_encode, fxaa_texel);
     }
   }
 
-  void draw(const Scene& scene, const RenderSettings& s, GLuint target) {
-    draw_offscreen(scene, s);
+  // out_texture into target (single sample only).
+  void copy_into(GLuint target, int w, int h) {
+    image_pass(target, w, h, copy_prog, out_texture, copy_color, copy_encode, -1);
+  }
+
+  // One full-screen triangle of program `prog` reading texture `tex` into
+  // target; the program encodes sRGB itself unless the target does.
+  void image_pass(GLuint target, int w, int h, GLuint prog, GLuint tex, GLint color_loc, GLint encode_loc, GLint texel_loc) {
+    const bool srgb = srgb_target(target);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target);
+    if (srgb) gl.Enable(GL_FRAMEBUFFER_SRGB);
+    gl.Viewport(0, 0, w, h);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.UseProgram(prog);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, tex);
+    gl.Uniform1i(color_loc, 0);
+    if (texel_loc >= 0) gl.Uniform2f(texel_loc, 1.0f / w, 1.0f / h);
+    gl.Uniform1i(encode_loc, srgb ? 0 : 1);
+    gl.BindVertexArray(empty_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.BindVertexArray(0);
+    gl.Disable(GL_FRAMEBUFFER_SRGB);
+  }
+
+  // The FXAA pass (or MSAA resolve) straight into target. present() puts
+  // the image there again: single sample, it runs FXAA once more into
+  // out_texture, then only copies it (llvmpipe: a copy costs a fraction of
+  // FXAA, and a frame that changes the scene pays for one pass, not two).
+  void draw(const Scene& scene, const RenderSettings& s, GLuint target, float lod_error_m) {
+    draw_offscreen(scene, s, lod_error_m);
     resolve_into(target, s.width, s.height);
+    out_current = false;
+    mark(kResolve);
     gl.BindFramebuffer(GL_FRAMEBUFFER, target);
     const GLenum err = gl.GetError();
     if (err != GL_NO_ERROR) throw std::runtime_error("OpenGL error " + std::to_string(err) + " while drawing");
   }
 
+  void present(GLuint target) {
+    if (fb_samples < 0) return;
+    if (fb_samples > 0) {
+      resolve_into(target, fb_w, fb_h);
+    } else {
+      if (!out_current) resolve_into(out_fbo, fb_w, fb_h);
+      out_current = true;
+      copy_into(target, fb_w, fb_h);
+    }
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target);
+  }
+
   Image render(const Scene& scene, const RenderSettings& s) {
     draw_offscreen(scene, s);
     resolve_into(out_fbo, s.width, s.height);
+    out_current = true;
+    mark(kResolve);
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, out_fbo);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     std::vector<uint8_t> rgba(size_t(s.width) * s.height * 4);
@@ -751,14 +958,20 @@ struct GlSceneRenderer::Impl {
 
 GlSceneRenderer::GlSceneRenderer(const std::function<void*(const char*)>& get_proc) : impl_(std::make_unique<Impl>()) {
   impl_->gl.load(get_proc);
+  impl_->get_attachment =
+      reinterpret_cast<PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC>(get_proc("glGetFramebufferAttachmentParameteriv"));
   impl_->init();
 }
 
 GlSceneRenderer::~GlSceneRenderer() = default;
 
-void GlSceneRenderer::draw(const Scene& scene, const RenderSettings& settings, unsigned target) {
-  impl_->draw(scene, settings, target);
+void GlSceneRenderer::draw(const Scene& scene, const RenderSettings& settings, unsigned target, float lod_error_m) {
+  impl_->draw(scene, settings, target, lod_error_m);
 }
+
+size_t GlSceneRenderer::last_triangles() const { return impl_->triangles_drawn; }
+
+void GlSceneRenderer::present(unsigned target) { impl_->present(target); }
 
 Image GlSceneRenderer::render(const Scene& scene, const RenderSettings& settings) { return impl_->render(scene, settings); }
 
@@ -768,6 +981,23 @@ std::string GlSceneRenderer::description() const {
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
   };
   return "OpenGL " + str(GL_VERSION) + ", " + str(GL_RENDERER);
+}
+
+std::string GlSceneRenderer::pass_times() const {
+  const Impl& i = *impl_;
+  if (!i.profile || i.profiled == 0) return "";
+  static const char* names[] = {"setup", "shadow", "background", "opaque", "floor", "translucent", "resolve"};
+  std::string out;
+  char b[64];
+  for (int p = 0; p < Impl::kPassCount; ++p) {
+    std::snprintf(b, sizeof b, "%s%s %.1f (cpu %.1f)", p ? ", " : "", names[p], i.pass_ms[p] / i.profiled,
+                  i.pass_cpu_ms[p] / i.profiled);
+    out += b;
+  }
+  int closed = 0;
+  for (const auto& [k, g] : i.lods) closed += g.closed;
+  return out + " ms per frame over " + std::to_string(i.profiled) + " frames after the first; " +
+         std::to_string(i.lods.size()) + " simplified meshes, " + std::to_string(closed) + " closed";
 }
 
 namespace {

@@ -25,11 +25,24 @@ class GlSceneRenderer {
 
   // Draws into framebuffer `target` (0: the window's) of settings.width ×
   // settings.height, multisampled inside, resolved into `target`.
-  void draw(const Scene& scene, const RenderSettings& settings, unsigned target = 0);
+  // lod_error_m > 0: meshes of 4000 triangles and more are drawn, and cast
+  // their shadows, simplified within that distance (meshes/mesh_simplify.hpp;
+  // made once per mesh and bound, kept while the mesh lives). render() always draws the full meshes.
+  void draw(const Scene& scene, const RenderSettings& settings, unsigned target = 0, float lod_error_m = 0);
+  // Puts the last draw()'s image into `target` again (its FXAA pass or
+  // MSAA resolve, at the lower left corner) without drawing the scene: a
+  // window's back buffer after a swap, when the scene did not change.
+  // Nothing before the first draw().
+  void present(unsigned target = 0);
+  // Triangles submitted by the last draw()/render() (both passes counted once).
+  size_t last_triangles() const;
   // Draws offscreen and reads the pixels back.
   Image render(const Scene& scene, const RenderSettings& settings);
   // "OpenGL 4.5 (Core Profile) Mesa …, llvmpipe …".
   std::string description() const;
+  // With SWIVEL_GL_PASS_TIMES set: the mean wall time of each pass so far
+  // ("setup 1.2, shadow 10.3, … ms per frame"); empty otherwise.
+  std::string pass_times() const;
 
  private:
   struct Impl;

@@ -13,6 +13,9 @@
 
 namespace swivel {
 
+struct ProfileResults;  // analysis/study_results.hpp
+struct Study;           // analysis/study.hpp
+
 // The circle the elbow runs on for a fixed flange pose (seed 001 §2.3.1):
 // centre C = S + cos α · d_se · u_sw, radius d_se · sin α, α the angle at S
 // of the shoulder–elbow–wrist triangle (law of cosines).
@@ -57,6 +60,29 @@ struct PlateOverlay {
   double roller_radius_m = 0.03, roller_length_m = 0.04;
 };
 
+// Feasible swivel arcs along a study's path (seed 001 §4.5, fig. 4.11: the
+// elbow positions the arm can take at each path point, in blue on the
+// black circles; fig. 4.19: the chosen sequence in red). At a few path
+// points the elbow circle of that flange pose, its ψ feasible for the
+// configuration the plan uses there, and through the circles the elbow's
+// curves: the plan, the pointwise optimum and the best constant ψ.
+struct PathCircle {
+  int point = 0;         // path index
+  int gc = 0;            // the configuration whose arcs are drawn (the plan's there)
+  ElbowCircle circle;    // zero_dir: ψ = 0 of gc; psi: the plan's ψ (or the optimum's without a plan)
+  bool planned = false;  // circle.psi is the plan's
+  // ψ with every joint within its limits, with joints 1–4 (the arm group),
+  // with joints 5–7 (the wrist group): seed 001 figs. 3.7–3.9.
+  IntervalSet feasible, arm, wrist;
+};
+
+struct PathArcsOverlay {
+  std::vector<PathCircle> circles;
+  // The elbow E(s) through the path points, as polylines broken where the
+  // curve leaves the arcs or changes configuration.
+  std::vector<std::vector<Vec3>> plan, optimum, constant;
+};
+
 struct OverlayData {
   std::optional<ElbowCircle> elbow_circle;  // absent when the arm is stretched (radius 0)
   Vec3 shoulder = Vec3::Zero(), elbow = Vec3::Zero(), wrist = Vec3::Zero();
@@ -66,6 +92,7 @@ struct OverlayData {
   std::optional<EllipsoidOverlay> compliance;      // translational compliance at the flange
   std::optional<PathOverlay> path;
   std::optional<PlateOverlay> plate;
+  std::optional<PathArcsOverlay> path_arcs;
 };
 
 // Fills the elbow circle (from S, W and the link lengths; ψ = 0 from the
@@ -95,5 +122,20 @@ std::optional<EllipsoidOverlay> velocity_manipulability_ellipsoid(const Robot& r
 // C = J K_θ⁻¹ Jᵀ (seed 000 eq. (88)); semi-axes λ_i u_i of C_tt, the
 // displacement under a unit force, in m/N (analysis/stiffness.hpp).
 std::optional<EllipsoidOverlay> compliance_ellipsoid(const Robot& robot, const Joints& q);
+
+// ---- Hook for path studies -------------------------------------------------
+
+// `count` path indices spread evenly from the first point to the last
+// (both included; fewer when the path has fewer points).
+std::vector<int> path_circle_points(int path_points, int count);
+
+// The circles at `circle_count` path points (path_circle_points) and the
+// elbow curves of a study's path at one placement (`profile`, from
+// profile_at(study, ...)): the plan's and the best constant ψ's (their
+// steps' q through fk) and the pointwise optimum's (joints_at of its
+// (ψ, gc) through fk), cut where the arm could not follow it at the
+// study's tool speed. ψ in the study's reference, as the analysis' forms.
+// Nothing when the path is unreachable.
+PathArcsOverlay path_arcs_overlay(const Study& study, const ProfileResults& profile, int circle_count = 12);
 
 }  // namespace swivel

@@ -95,6 +95,49 @@ void add_elbow_overlays(Scene& s, const OverlayData& o, const SceneOptions& opt)
   }
 }
 
+// Seed 001 figs. 4.11 and 4.19: the circles standing along the path, their
+// feasible arcs thick and blue over the thin black circle, and the elbow
+// curves as tubes through them; a bead where the plan meets each circle.
+void add_path_arcs(Scene& s, const PathArcsOverlay& p, const OverlaySet& ov) {
+  // The curves are thicker than the circles: where a curve runs along
+  // neighbouring circles it must not vanish inside them.
+  const double thin = 0.0018, thick = 0.0034;
+  if (ov.path_arcs) {
+    TriangleMesh ok, bad, wrist;
+    for (const PathCircle& pc : p.circles) {
+      const ElbowCircle& c = pc.circle;
+      const IntervalSet feasible = normalized(pc.feasible);
+      for (auto [lo, hi] : circle_arcs(feasible))
+        ok.append(torus_arc(c.centre, c.normal, c.zero_dir, c.radius_m, thick, lo, hi, 12, true));
+      const IntervalSet off = complement(feasible);
+      // With groups: where the arm joints 1–4 hold but a wrist joint breaks its limit.
+      const IntervalSet wrist_only = ov.arc_groups ? intersect(off, normalized(pc.arm)) : IntervalSet{};
+      const IntervalSet arm_off = ov.arc_groups ? complement(normalized(pc.arm)) : off;
+      for (auto [lo, hi] : circle_arcs(normalized(arm_off)))
+        bad.append(torus_arc(c.centre, c.normal, c.zero_dir, c.radius_m, thin, lo, hi, 8, false));
+      for (auto [lo, hi] : circle_arcs(normalized(wrist_only)))
+        wrist.append(torus_arc(c.centre, c.normal, c.zero_dir, c.radius_m, 1.25 * thin, lo, hi, 8, false));
+    }
+    add(s, std::move(ok), overlay_material(path_arc_palette::feasible));
+    add(s, std::move(bad), overlay_material(path_arc_palette::infeasible));
+    add(s, std::move(wrist), overlay_material(path_arc_palette::wrist_limited));
+  }
+  auto curves = [&](const std::vector<std::vector<Vec3>>& lines, double radius, const Vec3f& color) {
+    TriangleMesh m;
+    for (const auto& l : lines) m.append(tube(l, radius, 12, true));
+    add(s, std::move(m), overlay_material(color));
+  };
+  if (ov.plan_constant) curves(p.constant, 0.0052, path_arc_palette::constant);
+  if (ov.plan_optimum) curves(p.optimum, 0.0052, path_arc_palette::optimum);
+  if (ov.plan) {
+    curves(p.plan, 0.0068, path_arc_palette::plan);
+    TriangleMesh beads;
+    for (const PathCircle& pc : p.circles)
+      if (pc.planned) beads.append(sphere(pc.circle.point(pc.circle.psi), 0.0110, 16, 8));
+    add(s, std::move(beads), overlay_material(path_arc_palette::plan));
+  }
+}
+
 void add_ellipsoid(Scene& s, const EllipsoidOverlay& e, double scale, double auto_m, const Vec3f& color) {
   Mat3 A = e.axes;
   double k = scale;
@@ -120,6 +163,9 @@ void add_ellipsoid(Scene& s, const EllipsoidOverlay& e, double scale, double aut
 }  // namespace
 
 OverlaySet parse_overlays(const std::string& text) {
+  static const char* const kAllowed =
+      "elbow, arcs, ellipsoid, stiffness, path, axes, floor, plate, path-arcs, arc-groups, plan, plan-optimum, "
+      "plan-constant, all, none";
   OverlaySet o;
   std::stringstream ss(text);
   std::string w;
@@ -138,11 +184,15 @@ OverlaySet parse_overlays(const std::string& text) {
     else if (w == "axes") o.axes = true;
     else if (w == "floor") o.floor = true;
     else if (w == "plate") o.plate = true;
+    else if (w == "path-arcs") o.path_arcs = true;
+    else if (w == "arc-groups") o.path_arcs = o.arc_groups = true;
+    else if (w == "plan") o.plan = true;
+    else if (w == "plan-optimum") o.plan_optimum = true;
+    else if (w == "plan-constant") o.plan_constant = true;
     else
-      throw InputError("--overlays: unknown overlay '" + w +
-                       "' (allowed: elbow, arcs, ellipsoid, stiffness, path, axes, floor, plate, all, none)");
+      throw InputError("--overlays: unknown overlay '" + w + "' (allowed: " + kAllowed + ")");
   }
-  if (!any) throw InputError("--overlays: empty (allowed: elbow, arcs, ellipsoid, stiffness, path, axes, floor, plate, all, none)");
+  if (!any) throw InputError(std::string("--overlays: empty (allowed: ") + kAllowed + ")");
   return o;
 }
 
@@ -195,6 +245,30 @@ Camera orbit_camera(const Bounds& frame, const CameraSpec& spec, double aspect) 
   return orbit_camera(corners, spec, aspect);
 }
 
+CameraSpec path_arcs_camera(const PathArcsOverlay& arcs, const CameraSpec& base) {
+  Vec3 n = Vec3::Zero();
+  for (const PathCircle& c : arcs.circles) n += c.circle.normal.z() >= 0 ? c.circle.normal : Vec3(-c.circle.normal);
+  if (!(n.norm() > 1e-9)) return base;
+  n.normalize();
+  // Of the two sides, the one the planned elbows lean towards: the arm's
+  // body then lies behind them rather than in front.
+  Vec3 lean = Vec3::Zero();
+  for (const PathCircle& c : arcs.circles) lean += c.circle.point(c.circle.psi) - c.circle.centre;
+  CameraSpec spec = base;
+  spec.elevation_deg = std::clamp(std::asin(std::clamp(n.z(), -1.0, 1.0)) / kDeg, 25.0, 50.0);
+  const double az0 = std::atan2(n.y(), n.x()) / kDeg, el = spec.elevation_deg * kDeg;
+  double best = -1e30;
+  for (double off : {30.0, -30.0}) {
+    const double az = (az0 + off) * kDeg;
+    const Vec3 dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    if (dir.dot(lean) > best + 1e-12) {
+      best = dir.dot(lean);
+      spec.azimuth_deg = std::remainder(az0 + off, 360.0);
+    }
+  }
+  return spec;
+}
+
 Bounds content_bounds(const Scene& scene) {
   Bounds b;
   for (const auto& in : scene.instances)
@@ -204,6 +278,16 @@ Bounds content_bounds(const Scene& scene) {
         b.add(in.transform * Vec3f((k & 1 ? m.hi : m.lo).x(), (k & 2 ? m.hi : m.lo).y(), (k & 4 ? m.hi : m.lo).z()));
     }
   return b;
+}
+
+std::vector<Vec3> content_points(const Scene& scene, size_t stride) {
+  std::vector<Vec3> out;
+  stride = std::max<size_t>(1, stride);
+  for (const auto& in : scene.instances)
+    if (in.mesh && in.material.grid_spacing_m <= 0 && in.material.fade_end_m <= 0)
+      for (size_t i = 0; i < in.mesh->positions.size(); i += stride)
+        out.push_back((in.transform * in.mesh->positions[i]).cast<double>());
+  return out;
 }
 
 std::vector<Light> studio_lights(const CameraSpec& spec) {
@@ -259,6 +343,8 @@ Scene build_scene(const RobotVisual& visual, const Robot& robot, const Joints& q
     for (const Pose& t : o.path->targets) frames.append(triad(t, 0.05, 0.0022));
     add(s, std::move(frames), overlay_material(Vec3f(1, 1, 1)));
   }
+  if (o.path_arcs && (ov.path_arcs || ov.plan || ov.plan_optimum || ov.plan_constant))
+    add_path_arcs(s, *o.path_arcs, ov);
   if (ov.axes) {
     TriangleMesh m = triad(Pose{}, 0.22, 0.005);
     m.append(triad(o.flange, 0.10, 0.0032));

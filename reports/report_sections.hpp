@@ -11,6 +11,7 @@
 #include "analysis/study_results.hpp"
 #include "analysis/sweep.hpp"
 #include "render/image.hpp"
+#include "render/scene_builder.hpp"
 #include "reports/heatmap.hpp"
 #include "reports/line_chart.hpp"
 #include "reports/report.hpp"
@@ -79,6 +80,11 @@ struct RenderedPair {
   const StudyRun* run = nullptr;
   Image start, end;
   std::string overlays;
+  // The feasible swivel arcs along the path (seed 001 figs. 4.11, 4.19) at
+  // the first and last point; `arc_points`: the path indices of the circles.
+  Image arcs_start, arcs_end;
+  std::vector<int> arc_points;
+  CameraSpec arcs_camera;
 };
 std::vector<RenderedPair> render_plans(const std::vector<StudyRun>& runs, const ReportOptions& options);
 void add_render_section(Document& doc, const std::vector<RenderedPair>& renders);

@@ -17,17 +17,21 @@ add_executable(swivel_tests
   test_cli.cpp
   test_stiffness.cpp
   test_manipulability.cpp
+  test_symmetric_eigen.cpp
   test_indices.cpp
   test_cli_analysis.cpp
   test_meshes.cpp
   test_render.cpp
   test_render_snapshots.cpp
   test_render_cli.cpp
+  test_render_path_arcs.cpp
   test_charts.cpp
   test_charts_snapshots.cpp
   test_report.cpp
   test_gui.cpp
   test_gui_window.cpp
+  test_edge_cases.cpp
+  test_determinism.cpp
 )
 target_link_libraries(swivel_tests PRIVATE swivel_test_support swivel_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_link_libraries(swivel_tests PRIVATE swivel_reports)

@@ -4,10 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
+#include "analysis/indices.hpp"
 #include "analysis/robot_file.hpp"
+#include "analysis/rotation.hpp"
+#include "analysis/stiffness.hpp"
 #include "app/gui/gui_state.hpp"
 #include "meshes/builtin_iiwa.hpp"
+#include "meshes/mesh_simplify.hpp"
 
 using namespace swivel;
 using namespace swivel::gui;
@@ -172,4 +177,133 @@ TEST(GuiState, ViewCameraOrbitsTheTarget) {
   const Camera c = view_camera(v);
   EXPECT_LT((c.eye - Vec3(0.1, 2.2, 0.3)).norm(), 1e-12);
   EXPECT_LT((c.target - v.target).norm(), 1e-12);
+}
+
+// The k_u direction fields: normalised on Enter, the zero vector keeps the
+// previous direction, and the live k_u is 1 / (uᵀ C u) along the unit u
+// (seed 000 eqs. (88)–(91)), the ψ-sweep chart's k_u along the same u.
+TEST(GuiState, TheKuDirectionIsNormalisedAndChangesKu) {
+  EXPECT_LT((unit_direction(Vec3(0, 3, 4), Vec3::UnitX()) - Vec3(0, 0.6, 0.8)).norm(), 1e-15);
+  EXPECT_EQ(unit_direction(Vec3::Zero(), Vec3::UnitY()), Vec3::UnitY());
+  EXPECT_EQ(unit_direction(Vec3(NAN, 0, 1), Vec3::UnitZ()), Vec3::UnitZ());
+
+  const GuiModel& m = model();
+  GuiState s = start_state();
+  const PoseAnalysis pa_x = analyze_pose(m, target_pose(s), Vec3::UnitX(), s.priority, 73);
+  ASSERT_TRUE(pa_x.reachable);
+  const double psi = feasible_psi(pa_x, 0);
+  const Vec3 u = unit_direction(Vec3(1, 1, 1), Vec3::UnitX());
+  const PoseAnalysis pa_u = analyze_pose(m, target_pose(s), u, s.priority, 73);
+  const PsiAnalysis ax = analyze_psi(m, pa_x, psi, 0, Vec3::UnitX(), s.priority);
+  const PsiAnalysis au = analyze_psi(m, pa_u, psi, 0, u, s.priority);
+  ASSERT_TRUE(ax.figures.within_limits);
+  const CartesianStiffness st = cartesian_stiffness(m.robot, au.figures.q);
+  EXPECT_NEAR(au.figures.k_u, stiffness_along(st, u), 1e-9 * au.figures.k_u);
+  EXPECT_GT(std::abs(au.figures.k_u - ax.figures.k_u), 1e-3 * ax.figures.k_u);  // another direction, another k_u
+  EXPECT_NEAR(au.figures.k_xx, ax.figures.k_xx, 1e-9 * ax.figures.k_xx);       // k_xx does not depend on u
+  // The chart's k_u follows the direction too.
+  const std::vector<double> kx = sweep_values(pa_x, 0, SweepFigure::KU), ku = sweep_values(pa_u, 0, SweepFigure::KU);
+  ASSERT_EQ(kx.size(), ku.size());
+  double diff = 0;
+  for (size_t k = 0; k < kx.size(); ++k) diff = std::max(diff, std::abs(kx[k] - ku[k]));
+  EXPECT_GT(diff, 1.0);
+}
+
+// The priority p: c_TOT = p_G(p) c_G f(c_M) + p_M(p) c_M f(c_G) (seed 001
+// eqs. (4.8)–(4.10)); c_G and c_M do not depend on it.
+TEST(GuiState, ThePriorityChangesCTotOnly) {
+  const GuiModel& m = model();
+  GuiState s = start_state();
+  const PoseAnalysis pa = analyze_pose(m, target_pose(s), s.k_u_direction, 0.5, 73);
+  ASSERT_TRUE(pa.reachable);
+  const double psi = feasible_psi(pa, 0);
+  const PsiAnalysis lo = analyze_psi(m, pa, psi, 0, s.k_u_direction, 0.1);
+  const PsiAnalysis hi = analyze_psi(m, pa, psi, 0, s.k_u_direction, 0.9);
+  ASSERT_TRUE(lo.figures.within_limits);
+  EXPECT_DOUBLE_EQ(lo.figures.c_g, hi.figures.c_g);
+  EXPECT_DOUBLE_EQ(lo.figures.c_m, hi.figures.c_m);
+  EXPECT_NEAR(lo.figures.c_tot, total_index(lo.figures.c_g, lo.figures.c_m, 0.1), 1e-12);
+  EXPECT_NEAR(hi.figures.c_tot, total_index(hi.figures.c_g, hi.figures.c_m, 0.9), 1e-12);
+  EXPECT_NE(lo.figures.c_tot, hi.figures.c_tot);
+  // The sweep's c_TOT follows the priority of its pose analysis.
+  const PoseAnalysis pa9 = analyze_pose(m, target_pose(s), s.k_u_direction, 0.9, 73);
+  const std::vector<double> a = sweep_values(pa, 0, SweepFigure::CTot), b = sweep_values(pa9, 0, SweepFigure::CTot);
+  double diff = 0;
+  for (size_t k = 0; k < a.size(); ++k) diff = std::max(diff, std::abs(a[k] - b[k]));
+  EXPECT_GT(diff, 1e-6);
+}
+
+// The typed pose fields write position_m (m) and rpy_rad (entered in
+// degrees): the target pose is exactly what was typed.
+TEST(GuiState, TypedPoseFieldsSetTheTargetPose) {
+  GuiState s = start_state();
+  s.position_m = Vec3(0.42, -0.13, 0.61);
+  s.rpy_rad = Vec3(170, 12.5, -30) * kPi / 180;
+  const Pose p = target_pose(s);
+  EXPECT_LT((p.p - Vec3(0.42, -0.13, 0.61)).norm(), 1e-15);
+  EXPECT_LT((rpy_from_rotation(p.R) - s.rpy_rad).norm(), 1e-12);
+  const PoseAnalysis pa = analyze_pose(model(), p, s.k_u_direction, s.priority, 37);
+  ASSERT_TRUE(pa.reachable);
+  const PsiAnalysis a = analyze_psi(model(), pa, feasible_psi(pa, 0), 0, s.k_u_direction, s.priority);
+  EXPECT_LT((a.overlays.flange.p - s.position_m).norm(), 1e-9);  // the arm reaches what was typed
+}
+
+// The 3D view's level of detail: simplified within a pixel at the target
+// distance (rounded down to 0.5 mm · 2^k, at most 8 mm), the full meshes
+// when zoomed in closer than 0.5 mm a pixel or asked.
+TEST(GuiState, TheViewSimplifiesTheMeshesOnlyWithinAPixel) {
+  GuiState s = start_state();
+  s.view.distance_m = 2.3;  // the start view of a 1280×720 window: a pixel ≈ 3.4 mm → 2 mm
+  const double pixel_m = 2 * s.view.distance_m * std::tan(s.view.fov_y_deg * kPi / 360) / 490;
+  const float e = view_lod_error_m(s, 490);
+  EXPECT_LE(e, pixel_m);
+  EXPECT_GT(2 * e, pixel_m);
+  s.view.distance_m = 0.3;  // a pixel ≈ 0.45 mm < 0.5 mm
+  EXPECT_EQ(view_lod_error_m(s, 490), 0.0f);
+  s.view.distance_m = 100;  // far away: capped at the coarsest level
+  EXPECT_FLOAT_EQ(view_lod_error_m(s, 490), float(kViewLodMinError_m * 16));
+  s.view.distance_m = 2.3;
+  s.full_detail = true;
+  EXPECT_EQ(view_lod_error_m(s, 490), 0.0f);
+
+  // The simplification itself (meshes/mesh_simplify.hpp) on a built-in
+  // link: fewer triangles, a subset of the source's vertices (so every
+  // vertex lies on the source surface), bounds within the error, unit
+  // normals.
+  const MeshPtr src = model().visual.parts[2].mesh;
+  const float bound = 2e-3f;
+  const SimplifiedMesh c = simplify_mesh(*src, bound);
+  EXPECT_LT(c.mesh.triangle_count(), src->triangle_count());
+  EXPECT_GT(c.mesh.triangle_count(), 0u);
+  EXPECT_EQ(c.source_triangles, src->triangle_count());
+  EXPECT_LE(c.achieved_error_m, bound);
+  c.mesh.check();
+  std::set<std::array<float, 3>> source_points;
+  for (const Vec3f& p : src->positions) source_points.insert({p.x(), p.y(), p.z()});
+  for (const Vec3f& p : c.mesh.positions) EXPECT_TRUE(source_points.count({p.x(), p.y(), p.z()}));
+  const Bounds a = src->bounds(), b = c.mesh.bounds();
+  EXPECT_LE((a.lo - b.lo).cwiseAbs().maxCoeff(), bound);
+  EXPECT_LE((a.hi - b.hi).cwiseAbs().maxCoeff(), bound);
+  for (const Vec3f& n : c.mesh.normals) EXPECT_NEAR(n.norm(), 1.0f, 1e-4f);
+  EXPECT_THROW(simplify_mesh(*src, 0.0f), std::invalid_argument);
+}
+
+// Seed 000's study has no plan at its own profile placement: playback
+// follows the best placement of the study's search, and says so.
+TEST(GuiState, Seed000PlaybackFollowsTheBestPlacement) {
+  GuiModel m = load_model("iiwa7", "seed000", "", "", PsiReference::Shimizu);
+  ASSERT_TRUE(m.profile.has_value());
+  ASSERT_TRUE(m.profile->plan.found) << m.profile_label;
+  EXPECT_TRUE(m.profile_is_best_placement);
+  EXPECT_NE(m.profile_label.find("best placement"), std::string::npos) << m.profile_label;
+  EXPECT_NE(m.profile_label.find("no feasible plan"), std::string::npos) << m.profile_label;
+  GuiState s;
+  s.follow_plan = true;
+  s.path_index = 5;
+  ASSERT_TRUE(apply_plan_point(m, s));
+  EXPECT_EQ(s.gc, m.profile->plan.steps[5].gc);
+  EXPECT_LT((s.position_m - m.profile->path.poses[5].p).norm(), 1e-12);
+  const PoseAnalysis pa = analyze_pose(m, target_pose(s), s.k_u_direction, s.priority, 37);
+  ASSERT_TRUE(pa.reachable);
+  EXPECT_TRUE(analyze_psi(m, pa, s.psi, s.gc, s.k_u_direction, s.priority).figures.within_limits);
 }

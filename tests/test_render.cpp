@@ -135,6 +135,10 @@ TEST(SceneBuilder, OverlaysParseAndBadWordsAreInputErrors) {
   const OverlaySet all = parse_overlays("all");
   EXPECT_TRUE(all.elbow && all.arcs && all.ellipsoid && all.stiffness && all.path && all.axes && all.floor);
   EXPECT_FALSE(all.plate);
+  EXPECT_FALSE(all.path_arcs || all.plan || all.plan_optimum || all.plan_constant || all.arc_groups);
+  const OverlaySet study = parse_overlays("path-arcs,plan,plan-optimum,plan-constant");
+  EXPECT_TRUE(study.path_arcs && study.plan && study.plan_optimum && study.plan_constant && !study.arc_groups);
+  EXPECT_TRUE(parse_overlays("arc-groups").path_arcs);  // groups imply the circles
   const OverlaySet two = parse_overlays("floor,plate");
   EXPECT_TRUE(two.floor && two.plate && !two.elbow);
   EXPECT_FALSE(parse_overlays("none").floor);
@@ -143,7 +147,8 @@ TEST(SceneBuilder, OverlaysParseAndBadWordsAreInputErrors) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "--overlays: unknown overlay 'clouds' (allowed: elbow, arcs, ellipsoid, stiffness, path, axes, floor, plate, all, none)");
+              "--overlays: unknown overlay 'clouds' (allowed: elbow, arcs, ellipsoid, stiffness, path, axes, floor, plate, "
+              "path-arcs, arc-groups, plan, plan-optimum, plan-constant, all, none)");
   }
 }
 

@@ -77,6 +77,41 @@ TEST(RenderCli, StudyWritesANumberedSequence) {
   EXPECT_EQ(out.count(), 2u);
 }
 
+// Seed 000's own profile placement has no plan: the render falls back to the
+// best placement of its placement search and says so on stderr.
+TEST(RenderCli, StudyWithoutAPlanAtItsPlacementFallsBackToTheBestPlacement) {
+  OutDir out;
+  const std::string png = out.file("wall.png");
+  const test::CliResult r = test::run_swivel("render --study seed000 --backend embree --size 64x48 --spp 1 "
+                                             "--overlays path-arcs,plan,path -o " + png);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("no feasible plan at the profile placement"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("drawing the best placement x = "), std::string::npos) << r.err;
+  EXPECT_EQ(test::line_count(r.err), 1) << r.err;
+  EXPECT_EQ(read_png(png).width, 64);  // one image, named as asked
+  EXPECT_EQ(out.count(), 1u);
+}
+
+TEST(RenderCli, StudyDrawsPathArcsAtAChosenPathPointWithBothBackends) {
+  OutDir out;
+  for (const char* backend : {"embree", "gl"}) {
+    const std::string png = out.file(std::string(backend) + ".png");
+    const test::CliResult r = test::run_swivel(std::string("render --study seed001 --path-point -1 --arc-circles 6 --backend ") +
+                                               backend + " --size 80x60 --spp 1 --overlays path-arcs,arc-groups,plan,"
+                                               "plan-optimum,plan-constant,path,floor -o " + png);
+    if (std::string(backend) == "gl" && r.code == 1 && r.err.find("OSMesa") != std::string::npos)
+      GTEST_SKIP() << "OpenGL through OSMesa unavailable: " << r.err;
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_EQ(read_png(png).height, 60);
+  }
+  // The circles stand while the arm follows the plan.
+  const test::CliResult r = test::run_swivel("render --study seed001 --frames 2 --backend embree --size 64x48 --spp 1 "
+                                             "--overlays path-arcs,plan -o " + out.file("f.png"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out.file("f_0001.png")));
+}
+
 TEST(RenderCli, BadInputIsOneLineExitTwoAndNoFile) {
   OutDir out;
   const std::string o = " -o " + out.file("a.png");
@@ -92,6 +127,10 @@ TEST(RenderCli, BadInputIsOneLineExitTwoAndNoFile) {
   expect_input_error(kQ, "-o: missing", out);
   expect_input_error(kQ + " -o " + out.file("no/such/dir/a.png"), "-o: folder '", out);
   expect_input_error(kQ + " --frames 3" + o, "--frames: only with --study", out);
+  expect_input_error(kQ + " --path-point 3" + o, "--path-point: only with --study", out);
+  expect_input_error("--study seed001 --frames 3 --path-point 2" + o, "--path-point: not with --frames", out);
+  expect_input_error("--study seed001 --path-point 31" + o, "--path-point: 31 out of range (allowed: 0..30", out);
+  expect_input_error("--study seed001 --arc-circles 0" + o, "--arc-circles: 0 out of range (allowed: 1..1000)", out);
   expect_input_error(kQ + " --urdf " + out.file("missing.urdf") + o, "--urdf: cannot read '", out);
   // A URDF whose mesh is missing: FILE:LINE: filename: ...
   const fs::path urdf_dir = out.path.parent_path() / ("swivel_render_cli_urdf_" + std::to_string(::getpid()));

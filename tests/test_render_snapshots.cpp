@@ -23,6 +23,7 @@
 #include <map>
 
 #include "analysis/robot_file.hpp"
+#include "analysis/study_results.hpp"
 #include "meshes/builtin_iiwa.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_builder.hpp"
@@ -48,6 +49,10 @@ struct Case {
   bool urdf = false;
   std::string overlays;
   bool path = false;  // a straight path with three target frames along y through the flange
+  // Set: that study's path at its profile placement, the arm (translucent)
+  // at the plan's first point, 12 elbow circles with their arcs and the
+  // elbow curves, seen from path_arcs_camera().
+  std::string study;
 };
 
 const RobotVisual& visual(bool urdf) {
@@ -60,7 +65,28 @@ const RobotVisual& visual(bool urdf) {
   return it->second;
 }
 
+Scene study_scene_of(const Case& c) {
+  const Study st = load_study(c.study);
+  const ProfileResults pr = profile_at(st, st.profile_x_m, st.profile_z_m);
+  EXPECT_TRUE(pr.plan.found) << c.study << ": " << pr.plan.why;
+  if (!pr.plan.found) return {};
+  SceneOptions opt;
+  opt.overlays = parse_overlays(c.overlays);
+  opt.aspect = 320.0 / 240.0;
+  const Joints& q = pr.plan.steps.front().q;
+  OverlayData o = overlay_from_kinematics(st.robot, q, st.reference);
+  PathOverlay path;
+  for (const Pose& p : pr.path.poses) path.points.push_back(p.p);
+  path.targets = {pr.path.poses.front(), pr.path.poses.back()};
+  o.path = path;
+  o.path_arcs = path_arcs_overlay(st, pr, 12);
+  opt.camera = path_arcs_camera(*o.path_arcs);  // as the report's figure
+  opt.robot_opacity = 0.4;
+  return build_scene(visual(c.urdf), st.robot, q, o, opt);
+}
+
 Scene scene_of(const Case& c) {
+  if (!c.study.empty()) return study_scene_of(c);
   const Robot robot = load_robot("iiwa7");
   SceneOptions opt;
   opt.overlays = parse_overlays(c.overlays);
@@ -141,11 +167,15 @@ TEST_P(RenderSnapshot, MatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(
     Render, RenderSnapshot,
-    ::testing::Values(Case{"builtin_embree", "embree", false, "elbow,floor", false},
-                      Case{"builtin_gl", "gl", false, "elbow,floor", false},
-                      Case{"builtin_embree_overlays", "embree", false, "all,plate", true},
-                      Case{"builtin_gl_overlays", "gl", false, "all,plate", true},
-                      Case{"urdf_embree_overlays", "embree", true, "all", true},
-                      Case{"urdf_gl", "gl", true, "floor", false},
-                      Case{"builtin_embree_plain", "embree", false, "none", false}),
+    ::testing::Values(Case{"builtin_embree", "embree", false, "elbow,floor", false, ""},
+                      Case{"builtin_gl", "gl", false, "elbow,floor", false, ""},
+                      Case{"builtin_embree_overlays", "embree", false, "all,plate", true, ""},
+                      Case{"builtin_gl_overlays", "gl", false, "all,plate", true, ""},
+                      Case{"urdf_embree_overlays", "embree", true, "all", true, ""},
+                      Case{"urdf_gl", "gl", true, "floor", false, ""},
+                      Case{"builtin_embree_plain", "embree", false, "none", false, ""},
+                      Case{"path_arcs_embree", "embree", false,
+                           "path-arcs,arc-groups,plan,plan-optimum,plan-constant,path,floor", false, "seed001"},
+                      Case{"path_arcs_gl", "gl", false, "path-arcs,arc-groups,plan,plan-optimum,plan-constant,path,floor",
+                           false, "seed001"}),
     [](const ::testing::TestParamInfo<Case>& i) { return i.param.name; });

@@ -109,6 +109,18 @@ TEST(Report, EverySectionTitleIsInTheText) {
     EXPECT_IN_TEXT(std::string(s));
 }
 
+// The feasible swivel arcs along each study's path (docs/path_arcs.md), with
+// their legend.
+TEST(Report, PathArcFiguresAreThereForBothStudies) {
+  if (!have("pdftotext")) GTEST_SKIP() << "pdftotext not installed";
+  ASSERT_EQ(generated().run.code, 0);
+  // pdftotext may break the caption's lines: look for its head.
+  for (const char* s : {"Study seed000_thin_wall: feasible swivel arcs along the path",
+                        "Study seed001_pose: feasible swivel arcs along the path", "pointwise optimum",
+                        "best constant ψ", "plan: the elbow's curve", "only wrist joints 5–7 out"})
+    EXPECT_IN_TEXT(std::string(s));
+}
+
 TEST(Report, FindingsCarryTheLibrarysNumbers) {
   if (!have("pdftotext")) GTEST_SKIP() << "pdftotext not installed";
   ASSERT_EQ(generated().run.code, 0);

@@ -6,9 +6,10 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
-  libassimp-dev libembree-dev libosmesa6-dev libpng-dev
+  libassimp-dev libmeshoptimizer-dev libembree-dev libosmesa6-dev libpng-dev
   libcairo2-dev fonts-dejavu-core poppler-utils
-  libimgui-dev libglfw3-dev xvfb xauth libgl1-mesa-dri
+  libimgui-dev libglfw3-dev xvfb xauth xdotool libgl1-mesa-dri
+  clang libclang-rt-14-dev   # tools/fuzz-short.sh: clang 14 and its libFuzzer/sanitizer runtimes (only Recommended by clang)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -29,6 +29,18 @@ foreach(name imgui_impl_glfw imgui_impl_opengl3)
 endforeach()
 # Third-party code: built as shipped, its warnings are not ours.
 set_source_files_properties(${backend_sources} PROPERTIES COMPILE_OPTIONS "-w")
+if(SWIVEL_SANITIZE)
+  # ImGui 1.86's GL3W loader (imgui_impl_opengl3_loader.h, as Debian ships
+  # it) fills its 54-function union through the union's 53-entry ptr[]
+  # view: inside the union, but index 53 of a [53] array, which UBSan's
+  # bounds check stops at (found by tools/test-sanitize.sh). Not our code:
+  # only that check, only that file.
+  foreach(src ${backend_sources})
+    if(src MATCHES "imgui_impl_opengl3\\.cpp$")
+      set_source_files_properties(${src} PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=bounds")
+    endif()
+  endforeach()
+endif()
 
 add_library(swivel_gui STATIC gui_panels.cpp gui_window.cpp ${backend_sources})
 target_include_directories(swivel_gui PRIVATE ${IMGUI_HEADER_DIR} ${IMGUI_HEADER_DIR}/backends)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/indices.hpp"
 #include "analysis/metric.hpp"
 
 namespace swivel::gui {
@@ -17,6 +18,12 @@ constexpr ImU32 kInfeasible = IM_COL32(214, 38, 41, 255);   // palette::infeasib
 constexpr ImU32 kMarker = IM_COL32(20, 20, 20, 255);
 const ImVec4 kGreenText(0.35f, 0.85f, 0.45f, 1.0f);
 const ImVec4 kRedText(1.0f, 0.40f, 0.40f, 1.0f);
+
+// Records the last item's rectangle under `name` (FrameData::widgets).
+void note(FrameData& f, const char* name) {
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  f.widgets.push_back({name, {a.x, a.y, b.x, b.y}});
+}
 
 float x_of_psi(double psi, float x0, float w) { return x0 + static_cast<float>((psi + kPi) / (2 * kPi)) * w; }
 
@@ -137,20 +144,78 @@ bool angle_d(const char* label, double* v_rad, float lo_deg = -180, float hi_deg
   return changed;
 }
 
+// A slider and, beside it, a typed field for the same value (Enter or
+// leaving the field applies it; typed values may leave the slider's range).
+constexpr float kTypedW = 90;
+
+void typed_length(const char* label, double* v_m, double lo, double hi) {
+  ImGui::PushID(label);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - kTypedW - 80);
+  slider_d("##slider", v_m, lo, hi, "%.3f");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(kTypedW);
+  double t = *v_m;
+  if (ImGui::InputDouble(label, &t, 0, 0, "%.4f") && std::isfinite(t)) *v_m = t;
+  ImGui::PopID();
+}
+
+void typed_angle(const char* label, double* v_rad, float lo_deg, float hi_deg, FrameData* f = nullptr,
+                 const char* slider_name = nullptr) {
+  ImGui::PushID(label);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - kTypedW - 80);
+  angle_d("##slider", v_rad, lo_deg, hi_deg);
+  if (f && slider_name) note(*f, slider_name);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(kTypedW);
+  double deg = *v_rad * 180 / kPi;
+  if (ImGui::InputDouble(label, &deg, 0, 0, "%.2f") && std::isfinite(deg)) *v_rad = deg * kPi / 180;
+  ImGui::PopID();
+}
+
 void pose_panel(const GuiModel& m, GuiState& s) {
   if (!ImGui::CollapsingHeader("Target pose", ImGuiTreeNodeFlags_DefaultOpen)) return;
   const bool locked = s.follow_plan && m.profile;
   if (locked) ImGui::TextDisabled("following the plan at path point %d", s.path_index);
   ImGui::BeginDisabled(locked);
   const char* axes[] = {"x [m]", "y [m]", "z [m]"};
-  for (int i = 0; i < 3; ++i) slider_d(axes[i], &s.position_m[i], i == 2 ? -0.4 : -0.9, i == 2 ? 1.3 : 0.9, "%.3f");
-  angle_d("roll", &s.rpy_rad[0]);
-  angle_d("pitch", &s.rpy_rad[1], -90, 90);
-  angle_d("yaw", &s.rpy_rad[2]);
+  for (int i = 0; i < 3; ++i) typed_length(axes[i], &s.position_m[i], i == 2 ? -0.4 : -0.9, i == 2 ? 1.3 : 0.9);
+  typed_angle("roll [deg]", &s.rpy_rad[0], -180, 180);
+  typed_angle("pitch [deg]", &s.rpy_rad[1], -90, 90);
+  typed_angle("yaw [deg]", &s.rpy_rad[2], -180, 180);
   ImGui::EndDisabled();
 }
 
-void psi_panel(const GuiModel& m, GuiState& s, const FrameData& f) {
+// The k_u direction u (three typed components, normalised when applied:
+// k_u = 1 / (uᵀ C u), seed 000 eqs. (88)–(91)) and the priority p of
+// c_TOT = p_G(p) c_G f(c_M) + p_M(p) c_M f(c_G), with p_G, p_M the logistic
+// weights of seed 001 eqs. (4.8)–(4.9) (analysis/indices.hpp). Both change
+// the ψ-sweep figures and the live figures; the pose analysis reruns.
+void metric_panel(GuiState& s, FrameData& f) {
+  if (!ImGui::CollapsingHeader("Stiffness direction and priority", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::SetNextItemWidth(240);
+  ImGui::InputScalarN("u (k_u)", ImGuiDataType_Double, s.k_u_typed.data(), 3, nullptr, nullptr, "%.3f");
+  note(f, "k_u_fields");
+  if (ImGui::IsItemDeactivatedAfterEdit()) {  // Enter or leaving the fields: normalise, show the unit vector
+    s.k_u_direction = unit_direction(s.k_u_typed, s.k_u_direction);
+    s.k_u_typed = s.k_u_direction;
+  }
+  ImGui::SameLine();
+  const char* presets[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    if (i) ImGui::SameLine();
+    if (ImGui::SmallButton(presets[i])) s.k_u_direction = s.k_u_typed = Vec3::Unit(i);
+  }
+  ImGui::TextDisabled("unit u = (%.3f, %.3f, %.3f), normalised on Enter",
+                      s.k_u_direction.x(), s.k_u_direction.y(), s.k_u_direction.z());
+  ImGui::SetNextItemWidth(160);
+  slider_d("priority p", &s.priority, 0, 1, "%.2f");
+  note(f, "priority");
+  s.priority = std::clamp(s.priority, 0.0, 1.0);
+  ImGui::SameLine();
+  ImGui::TextDisabled("p_G %.3f  p_M %.3f", priority_joints(s.priority), priority_manipulability(s.priority));
+}
+
+void psi_panel(const GuiModel& m, GuiState& s, FrameData& f) {
   if (!ImGui::CollapsingHeader("Swivel angle and configuration", ImGuiTreeNodeFlags_DefaultOpen)) return;
   const PoseAnalysis& pa = *f.pose;
   if (!pa.reachable) {
@@ -158,7 +223,8 @@ void psi_panel(const GuiModel& m, GuiState& s, const FrameData& f) {
     return;
   }
   ImGui::BeginDisabled(s.follow_plan && m.profile);
-  angle_d("psi (swivel)", &s.psi);
+  typed_angle("psi [deg]", &s.psi, -180, 180, &f, "psi_slider");
+  s.psi = wrap_angle(s.psi);
   ImGui::EndDisabled();
   arc_band(pa.arcs.gc[s.gc].all, s.psi, 12, true);
   ImGui::TextDisabled("feasible psi of gc %d: %.1f deg of 360", s.gc, measure(pa.arcs.gc[s.gc].all) * 180 / kPi);
@@ -172,6 +238,8 @@ void psi_panel(const GuiModel& m, GuiState& s, const FrameData& f) {
     ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, g == s.gc ? 2.0f : 0.0f);
     ImGui::BeginDisabled(s.follow_plan && m.profile);
     if (ImGui::Button(label, ImVec2(92, 0))) s.gc = g;
+    static const char* names[] = {"gc0", "gc1", "gc2", "gc3", "gc4", "gc5", "gc6", "gc7"};
+    note(f, names[g]);
     ImGui::EndDisabled();
     ImGui::PopStyleVar();
     ImGui::PopStyleColor();
@@ -232,33 +300,54 @@ void overlay_panel(const GuiModel& m, GuiState& s, FrameData& f) {
   if (!ImGui::CollapsingHeader("Overlays and view", ImGuiTreeNodeFlags_DefaultOpen)) return;
   OverlayToggles& t = s.overlays;
   ImGui::Checkbox("elbow circle", &t.elbow);
+  note(f, "elbow");
   ImGui::SameLine();
   ImGui::Checkbox("arcs", &t.arcs);
+  note(f, "arcs");
   ImGui::SameLine();
   ImGui::Checkbox("axes", &t.axes);
+  note(f, "axes");
   ImGui::SameLine();
   ImGui::Checkbox("floor", &t.floor);
+  note(f, "floor");
   ImGui::SameLine();
   ImGui::Checkbox("shadows", &s.shadows);
+  note(f, "shadows");
+  ImGui::Checkbox("full-detail meshes", &s.full_detail);
+  note(f, "full_detail");
+  ImGui::SameLine();
+  if (f.lod_error_m > 0)
+    ImGui::TextDisabled("view: links simplified within %.1f mm (<= 1 px), %.0fk triangles", f.lod_error_m * 1e3,
+                        f.triangles / 1e3);
+  else
+    ImGui::TextDisabled("view: full meshes, %.0fk triangles", f.triangles / 1e3);
   ImGui::Checkbox("manipulability ellipsoid", &t.manipulability);
+  note(f, "manipulability");
   ImGui::SameLine();
   ImGui::Checkbox("compliance", &t.compliance);
+  note(f, "compliance");
   ImGui::BeginDisabled(!m.profile);
   ImGui::Checkbox("path", &t.path);
+  note(f, "path");
+  ImGui::SameLine();
+  ImGui::Checkbox("path arcs + plan", &t.path_arcs);
+  note(f, "path_arcs");
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Reset view")) f.reset_view = true;
+  note(f, "reset_view");
   ImGui::SameLine();
   ImGui::TextDisabled("drag: orbit, right: pan, wheel: zoom");
 }
 
-void path_panel(const GuiModel& m, GuiState& s) {
+void path_panel(const GuiModel& m, GuiState& s, FrameData& f) {
   if (!ImGui::CollapsingHeader("Path playback", ImGuiTreeNodeFlags_DefaultOpen)) return;
   if (!m.profile) {
     ImGui::TextDisabled("no study: start with --study seed000 (or a study file)");
     return;
   }
   const Plan& plan = m.profile->plan;
+  ImGui::TextWrapped("follows %s", m.profile_label.c_str());
   if (!plan.found) {
     ImGui::TextColored(kRedText, "no feasible plan: %s", plan.why.c_str());
     return;
@@ -272,6 +361,7 @@ void path_panel(const GuiModel& m, GuiState& s) {
     if (s.playing && s.path_index >= n - 1) s.path_index = 0;
     s.play_clock = s.path_index;
   }
+  note(f, "play");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1);
   float sp = static_cast<float>(s.play_points_per_s);
@@ -306,11 +396,13 @@ void export_panel(const GuiModel& m, GuiState& s, FrameData& f) {
   ImGui::InputText("##png", &s.export_png);
   ImGui::SameLine();
   if (ImGui::Button("Export PNG")) f.export_png = true;
+  note(f, "export_png");
   ImGui::SetNextItemWidth(250);
   ImGui::InputText("##pdf", &s.report_pdf);
   ImGui::SameLine();
   ImGui::BeginDisabled(f.report_running);
   if (ImGui::Button(f.report_running ? "Writing..." : "Write report")) f.write_report = true;
+  note(f, "write_report");
   ImGui::EndDisabled();
   ImGui::TextDisabled("report of %s", m.study_spec.empty() ? "both shipped studies" : m.study_spec.c_str());
   if (!f.status.empty()) ImGui::TextWrapped("%s", f.status.c_str());
@@ -382,16 +474,19 @@ void path_chart(const GuiModel& m, const GuiState& s, ImVec2 size) {
 }  // namespace
 
 void draw_panels(const GuiModel& m, GuiState& s, FrameData& f, const Layout& L, int W, int H) {
+  f.widgets.clear();
   const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
   ImGui::SetNextWindowPos(ImVec2(W - L.column_w, 0));
   ImGui::SetNextWindowSize(ImVec2(L.column_w, static_cast<float>(H)));
   ImGui::Begin("swivel explorer", nullptr, fixed);
   ImGui::TextDisabled("%s  |  %.0f frames/s  |  psi update %.2f ms", m.visual.source.c_str(), f.fps, f.update_ms);
+  if (!f.status.empty()) ImGui::TextWrapped("%s", f.status.c_str());  // the last export / report / F12, always in sight
   pose_panel(m, s);
+  metric_panel(s, f);
   psi_panel(m, s, f);
   figures_panel(m, s, f);
   overlay_panel(m, s, f);
-  path_panel(m, s);
+  path_panel(m, s, f);
   export_panel(m, s, f);
   ImGui::End();
 

@@ -1,7 +1,10 @@
 // The explorer's Dear ImGui panels: a function of the state, every frame.
 #pragma once
 
+#include <array>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/gui/gui_state.hpp"
 
@@ -14,12 +17,18 @@ struct FrameData {
   double fps = 0;
   double update_ms = 0;               // last ψ update: IK, arcs, ellipsoids, scene
   std::string gl_description;
+  float lod_error_m = 0;               // the link meshes' simplification bound in the 3D view (0: full meshes)
+  size_t triangles = 0;               // triangles the 3D view drew last
   std::string status;                 // last export / report message
   bool report_running = false;
   // Requests from the panels.
   bool reset_view = false;
   bool export_png = false;
   bool write_report = false;
+  // Screen rectangles (x0, y0, x1, y1, window pixels from the top left) of
+  // the controls a scripted user clicks (tests/test_gui_window.cpp drives
+  // the window with xdotool through them: `swivel gui --layout-file`).
+  std::vector<std::pair<std::string, std::array<float, 4>>> widgets;
 };
 
 // Layout: the right column of controls and figures, the top strip of charts

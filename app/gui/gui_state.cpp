@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "analysis/input_error.hpp"
 #include "analysis/manipulability.hpp"
 #include "analysis/indices.hpp"
 #include "analysis/kinematics.hpp"
+#include "analysis/placement.hpp"
 #include "analysis/robot_file.hpp"
 #include "analysis/rotation.hpp"
 #include "analysis/stiffness.hpp"
@@ -32,7 +34,7 @@ GuiModel load_model(const std::string& robot_spec, const std::string& study_spec
     m.study_spec = study_spec;
     m.robot = m.study->robot;
     m.reference = m.study->reference;
-    m.profile = profile_at(*m.study, m.study->profile_x_m, m.study->profile_z_m);
+    choose_playback_profile(m);
   } else {
     m.robot = load_robot(robot_spec);
   }
@@ -45,6 +47,34 @@ GuiModel load_model(const std::string& robot_spec, const std::string& study_spec
     m.visual = builtin_iiwa_visual(m.robot);
   }
   return m;
+}
+
+void choose_playback_profile(GuiModel& m) {
+  const Study& st = *m.study;
+  char b[256];
+  m.profile = profile_at(st, st.profile_x_m, st.profile_z_m);
+  m.profile_is_best_placement = false;
+  std::snprintf(b, sizeof b, "the study's profile placement x = %.3f m, z = %.3f m", st.profile_x_m, st.profile_z_m);
+  m.profile_label = b;
+  if (m.profile->plan.found || !st.has_placement) return;
+  // As run_study: the search plans at the coarser placement resolution,
+  // the profile at the best cell is then planned at the study's own.
+  PlannerSettings coarse = st.planner;
+  coarse.resolution_rad = st.placement_resolution_rad;
+  const Placement pl = best_placement(st.robot, st.path, st.configurations, st.reference, st.metric, coarse,
+                                      st.placement_grid, st.placement_lambda);
+  if (pl.best < 0) return;
+  const Grid& g = pl.grid;
+  const double x = g.x(pl.best % g.nx), z = g.z(pl.best / g.nx);
+  ProfileResults best = profile_at(st, x, z);
+  if (!best.plan.found) return;
+  m.profile = std::move(best);
+  m.profile_is_best_placement = true;
+  std::snprintf(b, sizeof b,
+                "the best placement x = %.3f m, z = %.3f m (the study's profile placement x = %.3f m, z = %.3f m "
+                "has no feasible plan)",
+                x, z, st.profile_x_m, st.profile_z_m);
+  m.profile_label = b;
 }
 
 const char* figure_name(SweepFigure f) {
@@ -86,6 +116,12 @@ Pose target_pose(const GuiState& s) {
   p.p = s.position_m;
   p.R = rotation_from_rpy(s.rpy_rad);
   return p;
+}
+
+Vec3 unit_direction(const Vec3& u, const Vec3& previous) {
+  const double n = u.norm();
+  if (!(n > 1e-12) || !std::isfinite(n)) return previous;
+  return u / n;
 }
 
 bool apply_plan_point(const GuiModel& m, GuiState& s) {
@@ -201,8 +237,18 @@ PsiAnalysis analyze_psi(const GuiModel& m, const PoseAnalysis& pa, double psi, i
     for (size_t k = 0; k < poses.size(); k += stride) p.targets.push_back(poses[k]);
     if (!poses.empty()) p.targets.push_back(poses.back());
     a.overlays.path = std::move(p);
+    if (m.study) a.overlays.path_arcs = path_arcs_overlay(*m.study, *m.profile);
   }
   return a;
+}
+
+float view_lod_error_m(const GuiState& s, int view_h) {
+  if (s.full_detail || view_h <= 0) return 0;
+  const double pixel_m = 2 * s.view.distance_m * std::tan(s.view.fov_y_deg * kPi / 360) / view_h;
+  if (!(pixel_m >= kViewLodMinError_m)) return 0;
+  double e = kViewLodMinError_m;
+  for (int k = 1; k < kViewLodLevels && 2 * e <= pixel_m; ++k) e *= 2;
+  return static_cast<float>(e);
 }
 
 SceneOptions scene_options(const GuiModel& m, const GuiState& s, double aspect) {
@@ -215,6 +261,7 @@ SceneOptions scene_options(const GuiModel& m, const GuiState& s, double aspect) 
   opt.overlays.path = t.path && m.profile.has_value();
   opt.overlays.axes = t.axes;
   opt.overlays.floor = t.floor;
+  opt.overlays.path_arcs = opt.overlays.plan = t.path_arcs && m.profile.has_value();
   opt.aspect = aspect;
   opt.camera.azimuth_deg = s.view.azimuth_deg;
   opt.camera.elevation_deg = s.view.elevation_deg;

@@ -32,13 +32,23 @@ struct GuiModel {
   PsiReference reference = PsiReference::Shimizu;
   std::string study_spec;                 // empty: no study (no path panel)
   std::optional<Study> study;
-  std::optional<ProfileResults> profile;  // the study's path at its profile placement, with the plan
+  // The study's path with the plan that playback follows: at the study's
+  // profile placement, or, when that placement has no plan (seed 000's thin
+  // wall), at the best placement of the study's search (seed 000 §7).
+  std::optional<ProfileResults> profile;
+  bool profile_is_best_placement = false;
+  std::string profile_label;  // which placement playback follows, in words
 };
 
 // Loads the robot (or the study's robot), the visual (URDF or built-in) and,
 // with a study, its profile placement and plan (analysis/study_results.hpp).
 GuiModel load_model(const std::string& robot_spec, const std::string& study_spec, const std::string& urdf,
                     const std::string& mesh_root, PsiReference reference);
+// The playback profile of a study: profile_at(profile placement); when its
+// plan is not found and the study has a placement search, the best
+// placement's (analysis/placement.hpp, as `swivel study`). Sets
+// m.profile, m.profile_is_best_placement and m.profile_label.
+void choose_playback_profile(GuiModel& m);
 // A model for tests: the given robot and visual, no study.
 GuiModel make_model(const Robot& robot, RobotVisual visual, PsiReference reference = PsiReference::Shimizu);
 
@@ -55,6 +65,10 @@ struct OverlayToggles {
   bool path = true;          // the study's path (with a study)
   bool axes = false;         // base and flange frames
   bool floor = true;
+  // With a study: the elbow circles along its path with the plan's arcs and
+  // the plan's elbow curve (render/overlay_data.hpp: PathArcsOverlay;
+  // docs/path_arcs.md); they stand while playback moves the arm.
+  bool path_arcs = false;
 };
 
 // The orbit camera the mouse drives: eye = target + distance·(cos el cos az,
@@ -78,8 +92,9 @@ struct GuiState {
   int gc = 0;
   OverlayToggles overlays;
   SweepFigure figure = SweepFigure::CTot;
-  Vec3 k_u_direction = Vec3::UnitX();
-  double priority = 0.5;  // p of c_TOT
+  Vec3 k_u_direction = Vec3::UnitX();  // unit: the direction of k_u = 1 / (uᵀ C u) (seed 000 eqs. (88)–(91))
+  Vec3 k_u_typed = Vec3::UnitX();      // the panel's three fields, before Enter normalises them into k_u_direction
+  double priority = 0.5;  // p of c_TOT = p c_G + (1 − p) c_M (seed 001 eqs. (4.8)–(4.9))
   // Path playback (with a study): follow the plan's (gc, ψ) at point path_index.
   bool follow_plan = false;
   int path_index = 0;
@@ -88,6 +103,7 @@ struct GuiState {
   double play_clock = 0;  // fractional path index while playing
   ViewState view;
   bool shadows = true;  // the key light's shadow map in the 3D view (llvmpipe: redrawn whenever the arm moves)
+  bool full_detail = false;  // false: the 3D view draws the link meshes simplified within view_lod_error_m (about a pixel)
   // Export.
   int export_width = 1280, export_height = 720;
   int export_backend = 0;  // 0: OpenGL, 1: Embree
@@ -97,6 +113,9 @@ struct GuiState {
 };
 
 Pose target_pose(const GuiState& s);
+// u / |u|, or `previous` when u is zero or not finite: the k_u direction the
+// panel's three fields set.
+Vec3 unit_direction(const Vec3& u, const Vec3& previous);
 // With follow_plan and a plan: sets the pose from the path point, gc and ψ
 // from the plan step at path_index (clamped). Returns whether it did.
 bool apply_plan_point(const GuiModel& m, GuiState& s);
@@ -145,6 +164,16 @@ struct PsiAnalysis {
 // Requires pa.reachable.
 PsiAnalysis analyze_psi(const GuiModel& m, const PoseAnalysis& pa, double psi, int gc, const Vec3& k_u_direction,
                         double priority);
+
+// The error bound of the link meshes' simplification in the 3D view
+// (meshes/mesh_simplify.hpp): the size of one pixel at the view's target
+// distance, 2 d tan(fov/2) / view_h, rounded down to a level
+// kViewLodMinError_m · 2^k (k = 0…kViewLodLevels − 1, so that zooming
+// reuses a few simplifications); 0 (the full meshes) when a pixel is
+// smaller than kViewLodMinError_m, and with s.full_detail.
+constexpr double kViewLodMinError_m = 0.5e-3;
+constexpr int kViewLodLevels = 5;  // 0.5, 1, 2, 4, 8 mm
+float view_lod_error_m(const GuiState& s, int view_h);
 
 // Scene options of the state: the toggles, the view camera, the aspect.
 SceneOptions scene_options(const GuiModel& m, const GuiState& s, double aspect);

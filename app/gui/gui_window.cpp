@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -34,15 +35,7 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 // GlSceneRenderer's table; ImGui's backend has its own loader), through
 // glfwGetProcAddress as DESIGN.md asks.
 struct WindowGl {
-  PFNGLGENFRAMEBUFFERSPROC GenFramebuffers = nullptr;
-  PFNGLDELETEFRAMEBUFFERSPROC DeleteFramebuffers = nullptr;
   PFNGLBINDFRAMEBUFFERPROC BindFramebuffer = nullptr;
-  PFNGLGENRENDERBUFFERSPROC GenRenderbuffers = nullptr;
-  PFNGLDELETERENDERBUFFERSPROC DeleteRenderbuffers = nullptr;
-  PFNGLBINDRENDERBUFFERPROC BindRenderbuffer = nullptr;
-  PFNGLRENDERBUFFERSTORAGEPROC RenderbufferStorage = nullptr;
-  PFNGLFRAMEBUFFERRENDERBUFFERPROC FramebufferRenderbuffer = nullptr;
-  PFNGLBLITFRAMEBUFFERPROC BlitFramebuffer = nullptr;
   PFNGLCLEARCOLORPROC ClearColor = nullptr;
   PFNGLCLEARPROC Clear = nullptr;
   PFNGLVIEWPORTPROC Viewport = nullptr;
@@ -57,15 +50,7 @@ struct WindowGl {
       return p;
     };
 #define SWIVEL_GET(name) name = reinterpret_cast<decltype(name)>(get("gl" #name))
-    SWIVEL_GET(GenFramebuffers);
-    SWIVEL_GET(DeleteFramebuffers);
     SWIVEL_GET(BindFramebuffer);
-    SWIVEL_GET(GenRenderbuffers);
-    SWIVEL_GET(DeleteRenderbuffers);
-    SWIVEL_GET(BindRenderbuffer);
-    SWIVEL_GET(RenderbufferStorage);
-    SWIVEL_GET(FramebufferRenderbuffer);
-    SWIVEL_GET(BlitFramebuffer);
     SWIVEL_GET(ClearColor);
     SWIVEL_GET(Clear);
     SWIVEL_GET(Viewport);
@@ -74,38 +59,6 @@ struct WindowGl {
     SWIVEL_GET(ReadBuffer);
     SWIVEL_GET(Finish);
 #undef SWIVEL_GET
-  }
-};
-
-// The 3D view kept in a colour renderbuffer: redrawn only when the scene
-// changes, copied into the window every frame (llvmpipe draws the arm in
-// milliseconds; ImGui's frames are cheap).
-struct ViewBuffer {
-  WindowGl* gl = nullptr;
-  GLuint fbo = 0, color = 0;
-  int w = 0, h = 0;
-  void ensure(int nw, int nh) {
-    if (fbo && nw == w && nh == h) return;
-    release();
-    w = nw, h = nh;
-    gl->GenFramebuffers(1, &fbo);
-    gl->GenRenderbuffers(1, &color);
-    gl->BindRenderbuffer(GL_RENDERBUFFER, color);
-    gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-    gl->BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-    gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
-  void release() {
-    if (fbo) gl->DeleteFramebuffers(1, &fbo);
-    if (color) gl->DeleteRenderbuffers(1, &color);
-    fbo = color = 0;
-  }
-  void blit_to_window() {
-    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-    gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    gl->BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl->BindFramebuffer(GL_FRAMEBUFFER, 0);
   }
 };
 
@@ -131,12 +84,14 @@ struct SceneKey {
   ViewState view;
   int w = 0, h = 0;
   bool shadows = true;
+  bool full_detail = false;
   bool operator==(const SceneKey& o) const {
     const auto t = [](const OverlayToggles& a) {
       return std::make_tuple(a.elbow, a.arcs, a.manipulability, a.compliance, a.path, a.axes, a.floor);
     };
     return t(ov) == t(o.ov) && view.azimuth_deg == o.view.azimuth_deg && view.elevation_deg == o.view.elevation_deg &&
-           view.distance_m == o.view.distance_m && view.target == o.view.target && w == o.w && h == o.h && shadows == o.shadows;
+           view.distance_m == o.view.distance_m && view.target == o.view.target && w == o.w && h == o.h && shadows == o.shadows &&
+           full_detail == o.full_detail;
   }
 };
 
@@ -149,16 +104,53 @@ void handle_mouse(GuiState& s, const ImGuiIO& io, int view_w, float strip_h, int
   if (!inside && !(io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2])) return;
   const ImVec2 d = io.MouseDelta;
   if (d.x == 0 && d.y == 0) return;
-  if (io.MouseDown[0] && inside) {  // orbit
+  // A drag moves the view from the second frame its button is down: the
+  // pointer's jump onto the view in the frame of the press is no drag.
+  auto held = [&](int b) { return io.MouseDown[b] && io.MouseDownDuration[b] > 0; };
+  if (held(0) && inside) {  // orbit
     v.azimuth_deg = std::fmod(v.azimuth_deg - 0.35 * d.x, 360.0);
     v.elevation_deg = std::clamp(v.elevation_deg + 0.35 * d.y, -89.0, 89.0);
-  } else if ((io.MouseDown[1] || io.MouseDown[2]) && inside) {  // pan in the view plane
+  } else if ((held(1) || held(2)) && inside) {  // pan in the view plane
     const Camera c = view_camera(v);
     const Vec3 fwd = (c.target - c.eye).normalized();
     const Vec3 right = fwd.cross(Vec3::UnitZ()).normalized();
     const Vec3 up = right.cross(fwd);
     const double px = 2.0 * v.distance_m * std::tan(v.fov_y_deg * kPi / 360) / std::max(1, view_h);
     v.target += (-d.x * right + d.y * up) * px;
+  }
+}
+
+// The layout file's text: one "name x0 y0 x1 y1" line per control, then
+// "state key=value ..." and "status ...".
+std::string layout_text(const FrameData& f, const GuiState& s, float view_top, int vw, int fh) {
+  std::string out;
+  char b[512];
+  for (const auto& [name, r] : f.widgets) {
+    std::snprintf(b, sizeof b, "%s %.0f %.0f %.0f %.0f\n", name.c_str(), r[0], r[1], r[2], r[3]);
+    out += b;
+  }
+  std::snprintf(b, sizeof b, "view 0 %.0f %d %d\n", view_top, vw, fh);
+  out += b;
+  const OverlayToggles& t = s.overlays;
+  std::snprintf(b, sizeof b,
+                "state psi_deg=%.3f gc=%d azimuth_deg=%.2f elevation_deg=%.2f distance_m=%.4f target=%.4f,%.4f,%.4f "
+                "playing=%d follow_plan=%d path_index=%d overlays=%d%d%d%d%d%d%d shadows=%d k_u=%.4f,%.4f,%.4f "
+                "priority=%.3f\n",
+                s.psi * 180 / kPi, s.gc, s.view.azimuth_deg, s.view.elevation_deg, s.view.distance_m, s.view.target.x(),
+                s.view.target.y(), s.view.target.z(), s.playing, s.follow_plan, s.path_index, t.elbow, t.arcs,
+                t.manipulability, t.compliance, t.path, t.axes, t.floor, s.shadows, s.k_u_direction.x(),
+                s.k_u_direction.y(), s.k_u_direction.z(), s.priority);
+  out += b;
+  out += "status " + f.status + "\n";
+  return out;
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  if (FILE* fp = std::fopen(tmp.c_str(), "w")) {
+    std::fwrite(text.data(), 1, text.size(), fp);
+    std::fclose(fp);
+    std::rename(tmp.c_str(), path.c_str());
   }
 }
 
@@ -195,6 +187,13 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
   ImGui::GetStyle().WindowRounding = 0;
   const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   if (std::filesystem::exists(font)) io.Fonts->AddFontFromFileTTF(font, 14.0f);
+  // F12 from a key callback (ImGui's backend chains to it): a press and
+  // release within one slow frame would not show in ImGui's key state.
+  int f12_presses = 0;  // reached through the window's user pointer (GLFW's callbacks take no closure)
+  glfwSetWindowUserPointer(window, &f12_presses);
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+    if (key == GLFW_KEY_F12 && action == GLFW_PRESS) ++*static_cast<int*>(glfwGetWindowUserPointer(w));
+  });
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
@@ -207,7 +206,6 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
     const Joints q0 = p0.reachable ? joints_at(model.robot, p0.forms, state.psi, state.gc).q : Joints::Zero();
     state.view = framing_view(model.visual, model.robot, q0, double(layout.view_w(fw)) / layout.view_h(fh), state.view);
   }
-  ViewBuffer view{&gl};
   PoseAnalysis pose;
   PsiAnalysis psi;
   Scene scene;
@@ -226,8 +224,10 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
   std::string report_status;
 
   // Frame statistics (timed modes print them).
-  int frame = 0;
+  int frame = 0, snapshots = 0;
+  std::string last_layout;
   double update_sum_ms = 0, update_max_ms = 0, scene_draw_sum_ms = 0;
+  int scene_draws = 0;  // after the first (which uploads and simplifies the meshes)
   int updates = 0;
   const int total_frames = opt.benchmark_frames > 0 ? opt.benchmark_frames : opt.frames;
   Clock::time_point t_prev = Clock::now();
@@ -256,6 +256,8 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
       fd.reset_view = false;
     }
     if (!io.WantCaptureKeyboard && ImGui::IsKeyPressed(GLFW_KEY_R)) fd.reset_view = true;
+    const bool snapshot_key = f12_presses > 0;
+    f12_presses = 0;
     handle_mouse(state, io, vw, layout.strip_h, vh);
 
     // Playback and the benchmark's ψ turn: the state changes, the rest follows.
@@ -280,7 +282,7 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
       last_priority = state.priority;
       have_psi = false;
     }
-    const SceneKey key{state.overlays, state.view, vw, vh, state.shadows};
+    const SceneKey key{state.overlays, state.view, vw, vh, state.shadows, state.full_detail};
     bool redraw = false;
     if (pose.reachable && (!have_psi || state.psi != last_psi || state.gc != last_gc || !(key == last_key))) {
       const Clock::time_point t0 = Clock::now();
@@ -370,8 +372,10 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
     gl.Viewport(0, 0, fw, fh);
     gl.ClearColor(0.93f, 0.94f, 0.95f, 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT);
+    // The 3D view goes straight into the back buffer's lower left corner:
+    // drawn when the scene changed, else the renderer's last image is put
+    // there again (its FXAA pass alone; one full-view pass, not two).
     if (have_scene) {
-      view.ensure(vw, vh);
       if (redraw) {
         const Clock::time_point t0 = Clock::now();
         RenderSettings rs;
@@ -379,13 +383,34 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
         rs.height = vh;
         rs.shadows = state.shadows;
         rs.samples_per_pixel = 1;  // FXAA: llvmpipe's MSAA costs about three frames
-        renderer.draw(scene, rs, view.fbo);
-        scene_draw_sum_ms += ms_since(t0);
+        fd.lod_error_m = view_lod_error_m(state, vh);
+        renderer.draw(scene, rs, 0, fd.lod_error_m);
+        fd.triangles = renderer.last_triangles();
+        if (frame > 0) scene_draw_sum_ms += ms_since(t0), ++scene_draws;
+      } else {
+        renderer.present(0);
       }
-      view.blit_to_window();
       gl.Viewport(0, 0, fw, fh);
     }
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (snapshot_key) {  // the frame just drawn, as the user sees it
+      char name[64];
+      std::snprintf(name, sizeof name, "_%03d.png", ++snapshots);
+      const std::string path = opt.snapshot_prefix + name;
+      try {
+        gl.Finish();
+        write_png(path, read_window(gl, fw, fh));
+        fd.status = "F12: wrote " + path;
+      } catch (const std::exception& e) {
+        fd.status = std::string("F12 snapshot failed: ") + e.what();
+      }
+      std::printf("swivel gui: %s\n", fd.status.c_str());
+      std::fflush(stdout);
+    }
+    if (!opt.layout_file.empty()) {
+      const std::string text = layout_text(fd, state, layout.strip_h, vw, fh);
+      if (text != last_layout) write_text_atomically(opt.layout_file, text), last_layout = text;
+    }
     ++frame;
     if (frame == 1) t_timed_start = Clock::now();  // the first frame loads the meshes into GL
     if (timed && frame >= total_frames) {
@@ -396,18 +421,20 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
       const double s = std::chrono::duration<double>(Clock::now() - t_timed_start).count();
       std::printf(
           "swivel gui: %d frames at %dx%d (3D view %dx%d, %s): %.1f frames/s after the first; psi update (IK, arcs, "
-          "ellipsoids, scene) mean %.3f ms, max %.3f ms over %d updates; 3D draw mean %.2f ms%s%s\n",
+          "ellipsoids, scene) mean %.3f ms, max %.3f ms over %d updates; 3D draw mean %.2f ms after the first (%.0fk "
+          "triangles, link meshes simplified within %.1f mm; 0: full)%s%s\n",
           frame, fw, fh, vw, vh, fd.gl_description.c_str(), frame > 1 ? (frame - 1) / s : 0.0,
           updates ? update_sum_ms / updates : 0.0, update_max_ms, updates,
-          updates ? scene_draw_sum_ms / updates : 0.0, opt.screenshot.empty() ? "" : "; wrote ",
+          scene_draws ? scene_draw_sum_ms / scene_draws : 0.0, fd.triangles / 1e3, fd.lod_error_m * 1e3,
+          opt.screenshot.empty() ? "" : "; wrote ",
           opt.screenshot.c_str());
+      if (!renderer.pass_times().empty()) std::printf("swivel gui: 3D passes: %s\n", renderer.pass_times().c_str());
       glfwSwapBuffers(window);
       break;
     }
     glfwSwapBuffers(window);
   }
   if (report_thread.joinable()) report_thread.join();
-  view.release();
   renderer_owner.reset();  // its GL objects go while the context lives
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

@@ -14,6 +14,11 @@ struct WindowOptions {
   std::string screenshot;  // set: render `frames` frames, write the window's pixels, exit
   int frames = 5;
   int benchmark_frames = 0;  // > 0: turn ψ every frame for this many frames, print frame rate and update time
+  std::string snapshot_prefix = "swivel_window";  // F12 writes the window to PREFIX_NNN.png
+  // Set: after every frame where it changed, this file lists the clickable
+  // controls' rectangles, the 3D view's and the state (for scripted users:
+  // tests/test_gui_window.cpp).
+  std::string layout_file;
 };
 
 // Returns the process exit code.

@@ -8,6 +8,7 @@
 // ellipsoids' σ against J's SVD. Every iteration takes the next q.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -117,8 +118,11 @@ BENCHMARK(analysis_stiffness_with_ellipsoid);
 
 // ---- manipulability ------------------------------------------------------------
 
-// Per q: J, the three ellipsoids (6×6 and two 3×3 eigenproblems with axes),
-// Yoshikawa, condition numbers, and M toward the next point.
+// Per q, from q (nothing precomputed): J, the wrist centre W (read off J),
+// the three ellipsoids with all axes — whole J (6×6 Jacobi eigen-
+// decomposition), position and orientation (3×3 closed form) — their σ,
+// force semi-axes, Yoshikawa and condition numbers, and M toward the next
+// point.
 void analysis_manipulability_per_q(benchmark::State& state) {
   const Data& d = data();
   std::size_t i = 0;
@@ -152,6 +156,20 @@ void analysis_manipulability_whole_from_jacobian(benchmark::State& state) {
 }
 BENCHMARK(analysis_manipulability_whole_from_jacobian);
 
+// Reference for the line above, same data: J Jᵀ and Eigen's
+// SelfAdjointEigenSolver (Householder + implicit QR) with eigenvectors, the
+// 6×6 solver manipulability.cpp used before the Jacobi one.
+void analysis_manipulability_whole_eigen_qr_reference(benchmark::State& state) {
+  const Data& d = data();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> es(d.J[i] * d.J[i].transpose());
+    benchmark::DoNotOptimize(es.eigenvectors());
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(analysis_manipulability_whole_eigen_qr_reference);
+
 void analysis_manipulability_position_from_jacobian(benchmark::State& state) {
   const Data& d = data();
   std::size_t i = 0;
@@ -161,6 +179,16 @@ void analysis_manipulability_position_from_jacobian(benchmark::State& state) {
   }
 }
 BENCHMARK(analysis_manipulability_position_from_jacobian);
+
+void analysis_manipulability_orientation_from_jacobian(benchmark::State& state) {
+  const Data& d = data();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(manipulability_ellipsoid(orientation_jacobian(d.J[i])));
+    i = (i + 1) & (kPoses - 1);
+  }
+}
+BENCHMARK(analysis_manipulability_orientation_from_jacobian);
 
 // ---- indices --------------------------------------------------------------------
 
@@ -200,8 +228,10 @@ void summary(const Timings& t) {
   line("stiffness per q + compliance ellipsoid", "analysis_stiffness_with_ellipsoid");
   line("manipulability figures per q (yoshikawa, sigma_1, M)", "analysis_manipulability_figures_per_q");
   line("manipulability per q (J, 3 ellipsoids with axes, M)", "analysis_manipulability_per_q");
-  line("  whole-J ellipsoid from J (6x6 eigenvectors)", "analysis_manipulability_whole_from_jacobian");
+  line("  whole-J ellipsoid from J (6x6 Jacobi, with axes)", "analysis_manipulability_whole_from_jacobian");
+  line("    (reference: Eigen Householder + QR, same J)", "analysis_manipulability_whole_eigen_qr_reference");
   line("  position ellipsoid from J (3x3 closed form)", "analysis_manipulability_position_from_jacobian");
+  line("  orientation ellipsoid from J (3x3 closed form)", "analysis_manipulability_orientation_from_jacobian");
   line("indices per psi sample (c_G x7, c_M, c_TOT)", "analysis_indices_per_q");
   std::printf("Targets of issue 3 item 7 (CPU time):\n");
   const auto target = [](const char* what, double value) {

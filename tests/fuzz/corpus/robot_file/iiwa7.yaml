@@ -1,0 +1,38 @@
+# KUKA LBR iiwa 7 R800 — swivel robot file.
+#
+# Every key below is required unless marked optional; unknown keys are
+# errors. Angles in degrees here (radians everywhere inside swivel).
+name: iiwa7
+
+# SRS chain lengths (seed 000 Tabla 1; KUKA data sheet): base→shoulder,
+# shoulder→elbow, elbow→wrist, wrist→flange (frame 7 / iiwa_link_ee).
+lengths_m:
+  d_bs: 0.340
+  d_se: 0.400
+  d_ew: 0.400
+  d_wf: 0.126
+
+# KUKA's joint limits (seed 000 Ilustración 17; seed 001 Tabella 2.1).
+joint_limits_deg:
+  lower: [-170, -120, -170, -120, -170, -120, -175]
+  upper: [ 170,  120,  170,  120,  170,  120,  175]
+
+# Joint speed with rated payload (seed 000 Ilustración 17; seed 001 Tabella 2.2).
+joint_speed_limits_deg_s: [98, 98, 100, 130, 140, 180, 180]
+
+# K_theta = diag(k1..k7) (seed 000 eqs. (81)–(82)).
+joint_stiffness:
+  kind: nominal        # nominal | identified
+  source: >-
+    Nominal, not measured: round values inside the 2-20 kNm/rad range that
+    the literature reports for lightweight-robot joints (harmonic drive plus
+    torque sensor), stiffer at the proximal joints. Neither seed gives
+    numbers (seed 000 cites Testa 2017 for an identification). Replace with
+    identified values for quantitative work; ratios between configurations
+    and psi values are what the shipped studies compare.
+  values_nm_per_rad: [15000, 15000, 8000, 8000, 4000, 3000, 3000]
+
+# Optional: flange → tool centre point.
+# tool:
+#   position_m: [0, 0, 0.05]
+#   rpy_deg: [0, 0, 0]

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The whole test suite (ctest) under AddressSanitizer + UndefinedBehaviorSanitizer,
+# in build-asan/ (-DSWIVEL_SANITIZE=ON; -O1 -g1 with assertions, Eigen's included).
+# Any sanitizer report fails the test it happens in: UBSan does not recover,
+# ASan aborts, LeakSanitizer exits non-zero at the end of each process.
+# Suppressions: tools/sanitizer/lsan.supp (each entry says why).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+tools/install-deps.sh
+jobs=${SWIVEL_JOBS:-$(nproc)}
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DSWIVEL_SANITIZE=ON -DSWIVEL_BUILD_BENCH=OFF >/dev/null
+cmake --build build-asan -j"$jobs"
+# detect_leaks is on by default on x86-64 Linux; say it anyway.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/tools/sanitizer/lsan.supp:print_suppressions=0"
+# Excluded under ASan, with the reason: each of these test processes runs a
+# whole `swivel report` (both studies, every figure and render: about 15 s
+# in Release, about 7 min under ASan on 2 cores) only to read the PDF's text.
+# Report.DefaultReportIsWrittenWithPagesAndFigures runs the same report
+# under ASan, and Report.BadStudyExitsTwoAndLeavesNoPdf its error path; the
+# Release run (tools/test.sh) runs all of them.
+slow_under_asan='^Report\.(EverySectionTitleIsInTheText|PathArcFiguresAreThereForBothStudies|FindingsCarryTheLibrarysNumbers)$'
+# Run with LeakSanitizer off, with the reason: the GLX path of `swivel gui`
+# (GLFW -> libGL -> Mesa's DRI driver, unloaded again at glfwTerminate)
+# leaves ~5 kB of strdup'ed strings allocated inside the unloaded driver;
+# LSan then sees "<unknown module>" frames only, which no suppression can
+# name. ASan and UBSan stay on; swivel's own GL code is leak-checked through
+# OSMesa by the render tests, and GuiWindow.AUserClicksThroughEveryPanel passes with LSan on.
+gl_window_leak='^GuiWindow\.ScreenshotUnderXvfbMatchesTheGolden$'
+cd build-asan
+status=0
+ctest --output-on-failure -j"$jobs" --timeout 1500 -E "$slow_under_asan|$gl_window_leak" "$@" || status=1
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --output-on-failure --timeout 1500 -R "$gl_window_leak" || status=1
+exit $status
