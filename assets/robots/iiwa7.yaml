@@ -5,7 +5,7 @@
 name: iiwa7
 
 # SRS chain lengths (seed 000 Tabla 1; KUKA data sheet): base→shoulder,
-# shoulder→elbow, elbow→wrist, wrist→flange (frame 7 / iiwa_link_ee).
+# shoulder→elbow, elbow→wrist, wrist→flange (frame 7 / iiwa_link_ee); 0.001..10 m.
 lengths_m:
   d_bs: 0.340
   d_se: 0.400
@@ -20,7 +20,7 @@ joint_limits_deg:
 # Joint speed with rated payload (seed 000 Ilustración 17; seed 001 Tabella 2.2).
 joint_speed_limits_deg_s: [98, 98, 100, 130, 140, 180, 180]
 
-# K_theta = diag(k1..k7) (seed 000 eqs. (81)–(82)).
+# K_theta = diag(k1..k7) (seed 000 eqs. (81)–(82)); each 1..1e9 Nm/rad.
 joint_stiffness:
   kind: nominal        # nominal | identified
   source: >-
@@ -32,7 +32,7 @@ joint_stiffness:
     and psi values are what the shipped studies compare.
   values_nm_per_rad: [15000, 15000, 8000, 8000, 4000, 3000, 3000]
 
-# Optional: flange → tool centre point.
+# Optional: flange → tool centre point (|x|, |y|, |z| <= 10 m).
 # tool:
 #   position_m: [0, 0, 0.05]
 #   rpy_deg: [0, 0, 0]
