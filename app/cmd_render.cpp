@@ -37,6 +37,7 @@ struct RenderArgs {
   int path_point = 0;   // with --study and no --frames; negative: from the end
   int arc_circles = 12;
   double robot_opacity = 1.0;
+  bool robot_opacity_given = false;  // else 0.4 with a plan overlay (run_render)
   int spp = 4;
 };
 
@@ -132,7 +133,10 @@ int run_render(const RenderArgs& a) {
   opt.aspect = double(width) / height;
   if (!(a.robot_opacity >= 0.05 && a.robot_opacity <= 1.0))
     throw InputError("--robot-opacity: " + std::to_string(a.robot_opacity) + " out of range (allowed: 0.05..1)");
-  opt.robot_opacity = a.robot_opacity;
+  // The plan's elbow curves run inside the arm's elbow joint: with one of
+  // them asked for and no --robot-opacity, the arm is translucent (as in the report).
+  const bool plan_curve = opt.overlays.plan || opt.overlays.plan_optimum || opt.overlays.plan_constant;
+  opt.robot_opacity = a.robot_opacity_given || !plan_curve ? a.robot_opacity : kPlanRobotOpacity;
   if (a.backend != "embree" && a.backend != "gl")
     throw InputError("--backend: unknown backend '" + a.backend + "' (allowed: embree, gl)");
   if (a.spp < 1 || a.spp > 64) throw InputError("--spp: " + std::to_string(a.spp) + " out of range (allowed: 1..64)");
@@ -309,9 +313,9 @@ void add_render_command(CLI::App& app, Action& action) {
                   "AZ,EL,DIST: azimuth about z from +x and elevation in degrees, distance in m (0: frame the arm); "
                   "default -50,18,0");
   cmd->add_option("--overlays", a->overlays, "comma-separated overlays, all or none (see below)")->capture_default_str();
-  cmd->add_option("--robot-opacity", a->robot_opacity,
-                  "opacity of the arm, 0.05..1 (below 1 the overlays inside and behind it show)")
-      ->capture_default_str();
+  auto* opacity = cmd->add_option("--robot-opacity", a->robot_opacity,
+                                  "opacity of the arm, 0.05..1 (below 1 the overlays inside and behind it show; "
+                                  "default 1, 0.4 with plan, plan-optimum or plan-constant)");
   cmd->add_option("--urdf", a->urdf, "draw the link meshes of this URDF (default: the built-in model)");
   cmd->add_option("--mesh-root", a->mesh_root, "folder for package:// and relative mesh paths of --urdf");
   cmd->add_option("--spp", a->spp, "samples per pixel (embree: rays; gl: MSAA)")->capture_default_str();
@@ -327,7 +331,10 @@ void add_render_command(CLI::App& app, Action& action) {
   cmd->add_option("--arc-circles", a->arc_circles,
                   "with --study: elbow circles drawn along the path by path-arcs (evenly spaced, ends included)")
       ->capture_default_str();
-  cmd->callback([&action, a] { action = [a] { return run_render(*a); }; });
+  cmd->callback([&action, a, opacity] {
+    a->robot_opacity_given = opacity->count() > 0;
+    action = [a] { return run_render(*a); };
+  });
 }
 
 }  // namespace swivel::cli

@@ -31,7 +31,7 @@ void TriangleMesh::append(const TriangleMesh& m, const Eigen::Affine3f& T) {
   }
   colors.insert(colors.end(), m.colors.begin(), m.colors.end());
   for (const auto& t : m.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-  closed = false;  // two closed pieces may intersect; say so again with mark_closed()
+  closed = outward = false;  // two closed pieces may intersect; say so again with mark_closed()
 }
 
 void TriangleMesh::append(const TriangleMesh& m, const Eigen::Affine3f& T, const Vec3f& color) {
@@ -141,7 +141,7 @@ TriangleMesh smooth_normals(const TriangleMesh& m, double crease_deg) {
 }
 
 void mark_closed(TriangleMesh& m) {
-  m.closed = false;
+  m.closed = m.outward = false;
   if (m.triangles.empty()) return;
   std::unordered_map<std::array<uint32_t, 3>, uint32_t, KeyHash> index;
   std::vector<uint32_t> id(m.positions.size());
@@ -163,9 +163,10 @@ void mark_closed(TriangleMesh& m) {
     }
     volume += m.positions[t[0]].cast<double>().dot(m.positions[t[1]].cast<double>().cross(m.positions[t[2]].cast<double>()));
   }
+  m.outward = volume > 0;
   for (const auto& [e, n] : edges)
-    if (!edges.count((e << 32) | (e >> 32))) return;
-  m.closed = volume > 0;
+    if (!edges.count((e << 32) | (e >> 32))) return;  // a hole
+  m.closed = m.outward;
 }
 
 float srgb_to_linear(float c) {

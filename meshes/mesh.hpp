@@ -60,6 +60,13 @@ struct TriangleMesh {
   // two triangles, once each way): rasterizers may cull its back faces.
   // Set by mark_closed(); false means "draw both sides".
   bool closed = false;
+  // Wound counter-clockwise outside wherever two triangles meet (no edge run
+  // twice the same way) and enclosing a positive volume, but perhaps with
+  // holes (edges of one triangle only), as CAD exports like the iiwa's
+  // links have (84–514 such edges per link, at seams). Culling its back
+  // faces loses only what shows through the holes. closed implies outward.
+  // Set by mark_closed().
+  bool outward = false;
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return triangles.size(); }
@@ -81,7 +88,8 @@ using MeshPtr = std::shared_ptr<const TriangleMesh>;
 
 // Sets m.closed: true when, with equal positions welded, every edge belongs
 // to exactly two triangles that run it in opposite directions, and the
-// enclosed volume is positive (outward winding).
+// enclosed volume is positive (outward winding). Sets m.outward: no edge
+// run twice the same way, no degenerate triangle, positive volume.
 void mark_closed(TriangleMesh& m);
 
 // Rebuilds normals from the faces: positions are welded, each corner gets

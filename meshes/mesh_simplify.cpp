@@ -27,7 +27,7 @@ SimplifiedMesh simplify_mesh(const TriangleMesh& m, float max_error_m) {
   std::vector<uint32_t> idx(ni);
   float rel_error = 0;
   idx.resize(meshopt_simplify(idx.data(), src, ni, xyz, nv, sizeof(Vec3f), /*target_index_count=*/0,
-                              max_error_m / scale, /*options=*/0, &rel_error));
+                              max_error_m / scale, meshopt_SimplifyLockBorder, &rel_error));  // holes' rims stay
   out.achieved_error_m = rel_error * scale;
   meshopt_optimizeVertexCache(idx.data(), idx.data(), idx.size(), nv);
 
@@ -47,6 +47,10 @@ SimplifiedMesh simplify_mesh(const TriangleMesh& m, float max_error_m) {
   r.triangles.resize(idx.size() / 3);
   for (size_t t = 0; t < r.triangles.size(); ++t) r.triangles[t] = {idx[3 * t], idx[3 * t + 1], idx[3 * t + 2]};
   mark_closed(r);
+  // Collapses keep each kept triangle's winding and (locked) the holes'
+  // rims, but may pinch two sheets together along an edge, which
+  // mark_closed then counts against the result: outward stays the source's.
+  r.outward = r.outward || m.outward;
   return out;
 }
 

@@ -4,7 +4,9 @@
 // meshoptimizer's meshopt_simplify (Debian's libmeshoptimizer-dev).
 //
 // Collapses keep the source's vertices (a subset, with their normals and
-// colours), never move a vertex, keep open borders and attribute seams
+// colours), never move a vertex, keep open borders (locked: the rims of a
+// CAD mesh's holes and T-junction seams stay where they are, so no new
+// cracks open) and attribute seams
 // (creases: one position with several normals) in place, and stop before
 // the surface would move farther than max_error_m from the source (the
 // library's error is the square root of the quadric error, a distance).
@@ -27,6 +29,7 @@ struct SimplifiedMesh {
 // Requires max_error_m > 0 and finite (std::invalid_argument otherwise).
 // `closed` is re-derived from the result (mark_closed): collapses may pinch
 // a closed surface into non-manifold edges, which then draw both sides.
+// `outward` is the source's (or the result's own, mark_closed).
 SimplifiedMesh simplify_mesh(const TriangleMesh& m, float max_error_m);
 
 }  // namespace swivel

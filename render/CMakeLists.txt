@@ -12,6 +12,7 @@ add_library(swivel_render
   scene.cpp
   overlay_data.cpp
   scene_builder.cpp
+  screen_rect.cpp
   embree_renderer.cpp
   gl_api.cpp
   gl_renderer.cpp

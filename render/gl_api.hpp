@@ -29,6 +29,7 @@ namespace swivel {
   X(PFNGLCULLFACEPROC, CullFace)                                         \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                               \
   X(PFNGLVIEWPORTPROC, Viewport)                                         \
+  X(PFNGLSCISSORPROC, Scissor)                                           \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                     \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                   \
   X(PFNGLFINISHPROC, Finish)                                             \

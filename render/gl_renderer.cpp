@@ -14,6 +14,7 @@
 #include "meshes/mesh_simplify.hpp"
 #include "render/gl_api.hpp"
 #include "render/osmesa_context.hpp"
+#include "render/screen_rect.hpp"
 #include "render/shading.hpp"
 
 namespace swivel {
@@ -292,6 +293,9 @@ struct GlSceneRenderer::Impl {
     GLsizei count = 0;
     bool colored = false;
     bool closed = false;
+    // A view level of detail (upload_lod) of an outward source: the view
+    // culls its back faces, translucent ones too (one layer, the near side).
+    bool view_cull = false;
     Bounds bounds;
     uint64_t used = 0;
   };
@@ -301,6 +305,9 @@ struct GlSceneRenderer::Impl {
   // Framebuffers, rebuilt when the size or sample count changes.
   int fb_w = 0, fb_h = 0, fb_samples = -1;
   bool out_current = false;  // out_texture holds the last draw()'s FXAA image (present())
+  // The pixels FXAA must see: the screen rectangle of every instance but the
+  // floor, padded (x0, y0, x1, y1; GL's lower-left origin). Set by draw_offscreen.
+  std::array<int, 4> aa_rect{0, 0, 0, 0};
   // samples > 0: multisampled renderbuffers; 0: a colour texture that the
   // FXAA pass reads.
   GLuint ms_fbo = 0, ms_color = 0, ms_depth = 0, out_fbo = 0, out_texture = 0, ss_texture = 0;
@@ -419,13 +426,7 @@ struct GlSceneRenderer::Impl {
     gl.GenVertexArrays(1, &empty_vao);
     gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
     // Shadow map: a depth texture compared in the shader (sampler2DShadow).
-    gl.GenTextures(1, &shadow_tex);
-    gl.BindTexture(GL_TEXTURE_2D, shadow_tex);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowSize, kShadowSize, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    shadow_tex = make_texture(GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_FLOAT, kShadowSize, kShadowSize, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     gl.GenFramebuffers(1, &shadow_fbo);
@@ -506,6 +507,7 @@ struct GlSceneRenderer::Impl {
     }
     GpuMesh g = make_gpu(simplify_mesh(*mesh, error_m).mesh);
     g.owner = mesh;
+    g.view_cull = mesh->outward;
     return lods.emplace(key, g).first->second;
   }
 
@@ -569,13 +571,7 @@ struct GlSceneRenderer::Impl {
       gl.BindRenderbuffer(GL_RENDERBUFFER, ms_color);
       gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_SRGB8_ALPHA8, w, h);
     } else {
-      gl.GenTextures(1, &ss_texture);
-      gl.BindTexture(GL_TEXTURE_2D, ss_texture);
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      ss_texture = make_texture(GL_SRGB8_ALPHA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h, GL_LINEAR);  // FXAA filters it
     }
     gl.GenRenderbuffers(1, &ms_depth);
     gl.BindRenderbuffer(GL_RENDERBUFFER, ms_depth);
@@ -589,17 +585,26 @@ struct GlSceneRenderer::Impl {
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("OpenGL: the multisampled framebuffer is incomplete");
-    gl.GenTextures(1, &out_texture);
-    gl.BindTexture(GL_TEXTURE_2D, out_texture);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    out_texture = make_texture(GL_SRGB8_ALPHA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h, GL_NEAREST);
     gl.GenFramebuffers(1, &out_fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, out_fbo);
     gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, out_texture, 0);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw std::runtime_error("OpenGL: the output framebuffer is incomplete");
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+
+  // A w×h 2D texture of the given storage, left bound; clamped at the edges.
+  GLuint make_texture(GLint internal_format, GLenum format, GLenum type, int w, int h, GLint filter) {
+    GLuint t = 0;
+    gl.GenTextures(1, &t);
+    gl.BindTexture(GL_TEXTURE_2D, t);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, internal_format, w, h, 0, format, type, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
   }
 
   static Bounds world_bounds(const Bounds& b, const Eigen::Affine3f& T) {
@@ -610,9 +615,11 @@ struct GlSceneRenderer::Impl {
 
   static bool is_floor(const Material& m) { return m.grid_spacing_m > 0 || m.fade_end_m > 0; }
 
-  // Closed, outward meshes under a proper rotation show only front faces.
+  // Closed, outward meshes under a proper rotation show only front faces;
+  // so do the view's simplified outward ones but for their holes (under
+  // llvmpipe, culling halves the arm's opaque and shadow passes or better).
   void cull_if_closed(const GpuMesh& g, const Eigen::Affine3f& T) {
-    if (g.closed && T.linear().determinant() > 0) {
+    if ((g.closed || g.view_cull) && T.linear().determinant() > 0) {
       gl.Enable(GL_CULL_FACE);
       gl.CullFace(GL_BACK);
     } else {
@@ -700,6 +707,7 @@ struct GlSceneRenderer::Impl {
     const float zfar = zmax * 1.05f + 0.1f, znear = std::max({0.01f, 0.9f * zmin, zfar / 3000.0f});
     const M4 view = look_at(cb.eye, cb.eye + cb.forward, cb.up);
     const M4 view_proj = perspective(cb.tan_half_fov, cb.aspect, znear, zfar) * view;
+    aa_rect = edge_rect(scene, wb, view_proj, s.width, s.height);
 
     // Shadow map of the key light over the casters' bounding sphere.
     const bool shadows = s.shadows && !scene.lights.empty() && scene.lights[0].shadows && !casters.empty();
@@ -857,8 +865,10 @@ struct GlSceneRenderer::Impl {
     });
     gl.Enable(GL_CULL_FACE);
     for (size_t i : translucent) {
-      gl.CullFace(GL_FRONT);  // the far side first, then the near side over it
-      draw_one(i);
+      if (!gpu[i]->view_cull) {
+        gl.CullFace(GL_FRONT);  // the far side first, then the near side over it
+        draw_one(i);
+      }
       gl.CullFace(GL_BACK);
       draw_one(i);
     }
@@ -870,16 +880,41 @@ struct GlSceneRenderer::Impl {
     mark(kTranslucent);
   }
 
+  // Where FXAA has edges to smooth: the screen rectangle of every instance
+  // but the floor (whose grid lines are box-filtered in its shader, whose
+  // rim fades out and whose shadows are PCF-soft), padded by 3 pixels: FXAA
+  // blends both sides of an edge.
+  static std::array<int, 4> edge_rect(const Scene& scene, const std::vector<Bounds>& wb, const M4& view_proj, int w,
+                                      int h) {
+    std::vector<Bounds> boxes;
+    for (size_t i = 0; i < wb.size(); ++i)
+      if (!is_floor(scene.instances[i].material)) boxes.push_back(wb[i]);
+    return screen_rect(boxes, view_proj, w, h, 3);
+  }
+
   // Multisampled: resolve by a blit (the encoded bytes are copied). Single
-  // sample: the FXAA pass draws the texture into the target.
+  // sample: FXAA over aa_rect, a plain copy elsewhere (under llvmpipe every
+  // pixel of the FXAA pass pays for all its taps, ~7× a copy's cost; the arm
+  // covers a third of the default view or less).
   void resolve_into(GLuint target, int w, int h) {
     if (fb_samples > 0) {
       gl.BindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
       gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
       gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    } else {
-      image_pass(target, w, h, fxaa_prog, ss_texture, fxaa_color, fxaa_encode, fxaa_texel);
+      return;
     }
+    const auto [x0, y0, x1, y1] = aa_rect;
+    const long area = long(x1 - x0) * (y1 - y0);
+    if (area >= 0.8 * w * h) {
+      image_pass(target, w, h, fxaa_prog, ss_texture, fxaa_color, fxaa_encode, fxaa_texel);
+      return;
+    }
+    image_pass(target, w, h, copy_prog, ss_texture, copy_color, copy_encode, -1);
+    if (area <= 0) return;
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(x0, y0, x1 - x0, y1 - y0);
+    image_pass(target, w, h, fxaa_prog, ss_texture, fxaa_color, fxaa_encode, fxaa_texel);
+    gl.Disable(GL_SCISSOR_TEST);
   }
 
   // out_texture into target (single sample only).
@@ -994,10 +1029,10 @@ std::string GlSceneRenderer::pass_times() const {
                   i.pass_cpu_ms[p] / i.profiled);
     out += b;
   }
-  int closed = 0;
-  for (const auto& [k, g] : i.lods) closed += g.closed;
+  int culled = 0;
+  for (const auto& [k, g] : i.lods) culled += g.closed || g.view_cull;
   return out + " ms per frame over " + std::to_string(i.profiled) + " frames after the first; " +
-         std::to_string(i.lods.size()) + " simplified meshes, " + std::to_string(closed) + " closed";
+         std::to_string(i.lods.size()) + " simplified meshes, " + std::to_string(culled) + " back-face culled";
 }
 
 namespace {

@@ -54,6 +54,10 @@ struct CameraSpec {
   double fov_y_deg = 30.0;
 };
 
+// The arm's opacity where a plan's elbow curve is drawn (it runs inside the
+// arm's elbow joint): the report's figures, `swivel render` by default.
+constexpr double kPlanRobotOpacity = 0.4;
+
 struct SceneOptions {
   OverlaySet overlays;
   CameraSpec camera;

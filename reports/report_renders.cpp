@@ -111,7 +111,7 @@ std::vector<RenderedPair> render_plans(const std::vector<StudyRun>& runs, const 
     {
       SceneOptions ao = so;
       ao.overlays = parse_overlays("path-arcs,arc-groups,plan,plan-optimum,plan-constant,path,floor");
-      ao.robot_opacity = 0.4;  // the plan's elbow runs inside the arm's elbow joint
+      ao.robot_opacity = kPlanRobotOpacity;  // the plan's elbow runs inside the arm's elbow joint
       const PathArcsOverlay arcs = path_arcs_overlay(run.study, pr, kArcCircles);
       ao.camera = path_arcs_camera(arcs, ao.camera);
       pair.arcs_camera = ao.camera;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "analysis/indices.hpp"
@@ -13,6 +14,7 @@
 #include "app/gui/gui_state.hpp"
 #include "meshes/builtin_iiwa.hpp"
 #include "meshes/mesh_simplify.hpp"
+#include "meshes/primitives.hpp"
 
 using namespace swivel;
 using namespace swivel::gui;
@@ -286,6 +288,35 @@ TEST(GuiState, TheViewSimplifiesTheMeshesOnlyWithinAPixel) {
   EXPECT_LE((a.hi - b.hi).cwiseAbs().maxCoeff(), bound);
   for (const Vec3f& n : c.mesh.normals) EXPECT_NEAR(n.norm(), 1.0f, 1e-4f);
   EXPECT_THROW(simplify_mesh(*src, 0.0f), std::invalid_argument);
+
+  // Open borders stay where they are (no new cracks for the view's
+  // back-face culling to show): a finely tessellated uncapped tube keeps
+  // its two rims edge for edge, and stays outward.
+  TriangleMesh tube = cylinder(Vec3(0, 0, 0), Vec3(0, 0, 0.5), 0.05, 96, false);
+  TriangleMesh fine;
+  for (int k = 0; k < 20; ++k) fine.append(tube, Eigen::Affine3f(Eigen::Translation3f(0, 0, 0.5f * k)));
+  fine = smooth_normals(fine, 40.0);
+  mark_closed(fine);
+  ASSERT_TRUE(fine.outward);
+  const SimplifiedMesh ct = simplify_mesh(fine, 0.01f);
+  EXPECT_LT(ct.mesh.triangle_count(), fine.triangle_count());
+  EXPECT_TRUE(ct.mesh.outward);
+  auto rim = [](const TriangleMesh& m) {  // positions on edges used by one triangle
+    std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, int> edges;
+    auto key = [&](uint32_t i) { return std::array<float, 3>{m.positions[i].x(), m.positions[i].y(), m.positions[i].z()}; };
+    for (const auto& t : m.triangles)
+      for (int k = 0; k < 3; ++k) {
+        auto a = key(t[k]), b = key(t[(k + 1) % 3]);
+        ++edges[std::minmax(a, b)];
+      }
+    std::set<std::array<float, 3>> out;
+    for (const auto& [e, n] : edges)
+      if (n == 1) out.insert(e.first), out.insert(e.second);
+    return out;
+  };
+  const auto rim_before = rim(fine), rim_after = rim(ct.mesh);
+  EXPECT_EQ(rim_before.size(), 2u * 96);
+  EXPECT_EQ(rim_after, rim_before);
 }
 
 // Seed 000's study has no plan at its own profile placement: playback

@@ -150,6 +150,33 @@ TEST(Meshes, MarkClosedAgreesWithAnEdgeCount) {
   for (auto& t : inside_out.triangles) std::swap(t[1], t[2]);
   mark_closed(inside_out);
   EXPECT_FALSE(inside_out.closed);
+  EXPECT_FALSE(inside_out.outward);
+}
+
+// outward: wound outward with a positive volume, holes allowed (CAD
+// exports). A tube without caps is open but outward; the same tube wound
+// the other way, or with one triangle turned over, is not.
+TEST(Meshes, OutwardAllowsHolesButNotInconsistentWinding) {
+  TriangleMesh closed = cylinder(Vec3(0, 0, 0), Vec3(0, 0, 1), 0.1, 24, true);
+  mark_closed(closed);
+  EXPECT_TRUE(closed.closed);
+  EXPECT_TRUE(closed.outward);
+  TriangleMesh open = cylinder(Vec3(0, 0, 0), Vec3(0, 0, 1), 0.1, 24, false);
+  mark_closed(open);
+  EXPECT_FALSE(open.closed);
+  EXPECT_TRUE(open.outward);  // the volume of an open tube still has the sign of its winding
+  TriangleMesh flipped = open;
+  for (auto& t : flipped.triangles) std::swap(t[1], t[2]);
+  mark_closed(flipped);
+  EXPECT_FALSE(flipped.outward);
+  TriangleMesh one_turned = closed;
+  std::swap(one_turned.triangles[3][1], one_turned.triangles[3][2]);
+  mark_closed(one_turned);
+  EXPECT_FALSE(one_turned.closed);
+  EXPECT_FALSE(one_turned.outward);
+  closed.append(open);
+  EXPECT_FALSE(closed.closed);
+  EXPECT_FALSE(closed.outward);  // appended pieces: say so again with mark_closed
 }
 
 TEST(Primitives, EllipsoidLiesOnItsQuadricWithOutwardNormals) {

@@ -11,6 +11,7 @@
 #include "meshes/primitives.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_builder.hpp"
+#include "render/screen_rect.hpp"
 #include "render/shading.hpp"
 #include "tests/test_support.hpp"
 
@@ -217,6 +218,69 @@ TEST(Embree, ShadowsAndTransparencyShowWhereTheyShould) {
   rs.shadows = true;
   const Image opaque = r->render(s, rs);
   EXPECT_GT(compare_images(lit, opaque, 24).fraction_over, 0.005);
+}
+
+// screen_rect (where the GL renderer's FXAA runs) against an independent
+// route: points spread over the boxes' faces, projected one by one, all
+// fall inside the rectangle, and the rectangle is no wider than the
+// projected corners need (within the pad and a pixel).
+TEST(ScreenRect, CoversEveryProjectedPointOfTheBoxes) {
+  const int w = 320, h = 200;
+  // A perspective camera at (2, −1.5, 1) looking at the origin, 45° vertical field.
+  const Eigen::Vector3f eye(2.0f, -1.5f, 1.0f), f = -eye.normalized();
+  const Eigen::Vector3f r = f.cross(Eigen::Vector3f::UnitZ()).normalized(), u = r.cross(f);
+  Eigen::Matrix4f view = Eigen::Matrix4f::Identity();
+  view.block<1, 3>(0, 0) = r.transpose(), view.block<1, 3>(1, 0) = u.transpose(), view.block<1, 3>(2, 0) = -f.transpose();
+  view(0, 3) = -r.dot(eye), view(1, 3) = -u.dot(eye), view(2, 3) = f.dot(eye);
+  const float t = std::tan(22.5f * float(kPi) / 180), n = 0.1f, fa = 20.0f;
+  Eigen::Matrix4f proj = Eigen::Matrix4f::Zero();
+  proj(0, 0) = 1 / (t * w / h), proj(1, 1) = 1 / t, proj(2, 2) = -(fa + n) / (fa - n), proj(2, 3) = -2 * fa * n / (fa - n);
+  proj(3, 2) = -1;
+  const Eigen::Matrix4f vp = proj * view;
+  std::vector<Bounds> boxes(2);
+  boxes[0].add(Vec3f(-0.2f, -0.1f, 0.0f)), boxes[0].add(Vec3f(0.1f, 0.3f, 0.5f));
+  boxes[1].add(Vec3f(0.3f, 0.2f, 0.1f)), boxes[1].add(Vec3f(0.35f, 0.4f, 0.2f));
+  const int pad = 3;
+  const auto [x0, y0, x1, y1] = screen_rect(boxes, vp, w, h, pad);
+  ASSERT_LT(x0, x1);
+  ASSERT_LT(y0, y1);
+  EXPECT_LT(double(x1 - x0) * (y1 - y0), 0.5 * w * h);  // a small part of the image
+  float px0 = 1e9f, py0 = 1e9f, px1 = -1e9f, py1 = -1e9f;
+  for (const Bounds& b : boxes)
+    for (int i = 0; i <= 20; ++i)
+      for (int j = 0; j <= 20; ++j)
+        for (int axis = 0; axis < 3; ++axis)
+          for (int side = 0; side < 2; ++side) {
+            Vec3f p;
+            p[axis] = side ? b.hi[axis] : b.lo[axis];
+            const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+            p[a1] = b.lo[a1] + (b.hi[a1] - b.lo[a1]) * i / 20.0f;
+            p[a2] = b.lo[a2] + (b.hi[a2] - b.lo[a2]) * j / 20.0f;
+            const Eigen::Vector4f c = vp * Eigen::Vector4f(p.x(), p.y(), p.z(), 1);
+            const float x = (0.5f + 0.5f * c.x() / c.w()) * w, y = (0.5f + 0.5f * c.y() / c.w()) * h;
+            EXPECT_GE(x, x0 + pad - 1e-3f);
+            EXPECT_LT(x, x1 - pad);
+            EXPECT_GE(y, y0 + pad - 1e-3f);
+            EXPECT_LT(y, y1 - pad);
+            px0 = std::min(px0, x), px1 = std::max(px1, x), py0 = std::min(py0, y), py1 = std::max(py1, y);
+          }
+  EXPECT_LE(px0 - x0, pad + 1.0f);  // the corners are on the faces: the rectangle is tight
+  EXPECT_LE(x1 - px1, pad + 2.0f);
+  EXPECT_LE(py0 - y0, pad + 1.0f);
+  EXPECT_LE(y1 - py1, pad + 2.0f);
+  // A box around the eye reaches behind it: the whole image. No box: nothing.
+  std::vector<Bounds> around(1);
+  around[0].add(eye - Vec3f::Constant(0.5f)), around[0].add(eye + Vec3f::Constant(0.5f));
+  EXPECT_EQ(screen_rect(around, vp, w, h, pad), (std::array<int, 4>{0, 0, w, h}));
+  EXPECT_EQ(screen_rect({Bounds{}}, vp, w, h, pad), (std::array<int, 4>{0, 0, 0, 0}));
+  // Off to the side: clamped to the image.
+  std::vector<Bounds> wide(1);
+  wide[0].add(Vec3f(-3, -3, 0)), wide[0].add(Vec3f(3, 3, 0.1f));
+  const auto c = screen_rect(wide, vp, w, h, pad);
+  EXPECT_GE(c[0], 0);
+  EXPECT_GE(c[1], 0);
+  EXPECT_LE(c[2], w);
+  EXPECT_LE(c[3], h);
 }
 
 TEST(Gl, DrawsTheSameSceneAsEmbree) {

@@ -49,7 +49,21 @@ GuiModel load_model(const std::string& robot_spec, const std::string& study_spec
   return m;
 }
 
-void choose_playback_profile(GuiModel& m) {
+namespace {
+
+// The path drawn in the view: every point, a target frame at about every
+// sixth and the last.
+PathOverlay path_overlay(const ProfileResults& profile) {
+  PathOverlay p;
+  const auto& poses = profile.path.poses;
+  for (const Pose& pose : poses) p.points.push_back(pose.p);
+  const size_t stride = std::max<size_t>(1, poses.size() / 6);
+  for (size_t k = 0; k < poses.size(); k += stride) p.targets.push_back(poses[k]);
+  if (!poses.empty()) p.targets.push_back(poses.back());
+  return p;
+}
+
+void choose_profile(GuiModel& m) {
   const Study& st = *m.study;
   char b[256];
   m.profile = profile_at(st, st.profile_x_m, st.profile_z_m);
@@ -75,6 +89,14 @@ void choose_playback_profile(GuiModel& m) {
                 "has no feasible plan)",
                 x, z, st.profile_x_m, st.profile_z_m);
   m.profile_label = b;
+}
+
+}  // namespace
+
+void choose_playback_profile(GuiModel& m) {
+  choose_profile(m);
+  m.path_overlay = path_overlay(*m.profile);
+  m.path_arcs_overlay = path_arcs_overlay(*m.study, *m.profile);
 }
 
 const char* figure_name(SweepFigure f) {
@@ -229,16 +251,8 @@ PsiAnalysis analyze_psi(const GuiModel& m, const PoseAnalysis& pa, double psi, i
   a.overlays.arcs = feasible_arc_bands(r, pa.forms, gc);
   a.overlays.manipulability = velocity_manipulability_ellipsoid(r, ik.q);
   a.overlays.compliance = compliance_ellipsoid(r, ik.q);
-  if (m.profile) {
-    PathOverlay p;
-    const auto& poses = m.profile->path.poses;
-    for (const Pose& pose : poses) p.points.push_back(pose.p);
-    const size_t stride = std::max<size_t>(1, poses.size() / 6);
-    for (size_t k = 0; k < poses.size(); k += stride) p.targets.push_back(poses[k]);
-    if (!poses.empty()) p.targets.push_back(poses.back());
-    a.overlays.path = std::move(p);
-    if (m.study) a.overlays.path_arcs = path_arcs_overlay(*m.study, *m.profile);
-  }
+  a.overlays.path = m.path_overlay;
+  a.overlays.path_arcs = m.path_arcs_overlay;
   return a;
 }
 

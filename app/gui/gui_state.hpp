@@ -38,6 +38,10 @@ struct GuiModel {
   std::optional<ProfileResults> profile;
   bool profile_is_best_placement = false;
   std::string profile_label;  // which placement playback follows, in words
+  // The path's overlays, fixed with the profile (choose_playback_profile):
+  // the ψ update copies them instead of rebuilding (~150 FK/IK calls).
+  std::optional<PathOverlay> path_overlay;
+  std::optional<PathArcsOverlay> path_arcs_overlay;
 };
 
 // Loads the robot (or the study's robot), the visual (URDF or built-in) and,
@@ -47,7 +51,8 @@ GuiModel load_model(const std::string& robot_spec, const std::string& study_spec
 // The playback profile of a study: profile_at(profile placement); when its
 // plan is not found and the study has a placement search, the best
 // placement's (analysis/placement.hpp, as `swivel study`). Sets
-// m.profile, m.profile_is_best_placement and m.profile_label.
+// m.profile, m.profile_is_best_placement and m.profile_label, then the
+// path overlays of that profile.
 void choose_playback_profile(GuiModel& m);
 // A model for tests: the given robot and visual, no study.
 GuiModel make_model(const Robot& robot, RobotVisual visual, PsiReference reference = PsiReference::Shimizu);
