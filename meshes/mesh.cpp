@@ -31,7 +31,14 @@ void TriangleMesh::append(const TriangleMesh& m, const Eigen::Affine3f& T) {
   }
   colors.insert(colors.end(), m.colors.begin(), m.colors.end());
   for (const auto& t : m.triangles) triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-  closed = outward = false;  // two closed pieces may intersect; say so again with mark_closed()
+  // Closed (outward) pieces under a proper motion make a mesh closed (outward)
+  // piece by piece, which is what culling back faces needs, even where the
+  // pieces intersect or touch.
+  if (!m.empty()) {
+    const bool proper = T.linear().determinant() > 0;
+    closed = proper && m.closed && (was_empty || closed);
+    outward = proper && m.outward && (was_empty || outward);
+  }
 }
 
 void TriangleMesh::append(const TriangleMesh& m, const Eigen::Affine3f& T, const Vec3f& color) {

@@ -56,16 +56,17 @@ struct TriangleMesh {
   std::vector<Vec3f> normals;
   std::vector<Vec3f> colors;
   std::vector<std::array<uint32_t, 3>> triangles;
-  // Known to be a closed surface, counter-clockwise outside (every edge in
-  // two triangles, once each way): rasterizers may cull its back faces.
-  // Set by mark_closed(); false means "draw both sides".
+  // Known to be closed, counter-clockwise outside (every edge in two
+  // triangles, once each way; or closed pieces put together by append):
+  // rasterizers may cull its back faces. False means "draw both sides".
   bool closed = false;
   // Wound counter-clockwise outside wherever two triangles meet (no edge run
   // twice the same way) and enclosing a positive volume, but perhaps with
   // holes (edges of one triangle only), as CAD exports like the iiwa's
   // links have (84–514 such edges per link, at seams). Culling its back
   // faces loses only what shows through the holes. closed implies outward.
-  // Set by mark_closed().
+  // Both are set by mark_closed(), by the primitives that are so
+  // (meshes/primitives.hpp) and kept by append() where every piece is.
   bool outward = false;
 
   size_t vertex_count() const { return positions.size(); }

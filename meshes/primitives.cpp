@@ -77,10 +77,13 @@ TriangleMesh ellipsoid(const Vec3& centre, const Mat3& axes, int segments, int r
       cof(i, j) = axes(i1, j1) * axes(i2, j2) - axes(i1, j2) * axes(i2, j1);
     }
   for (int r = 0; r <= rings; ++r) {
+    // Exactly the poles on the first and last rings, and the seam's two
+    // columns the same points: the surface welds closed (mark_closed).
     const double th = kPi * r / rings;
+    const double st = r == 0 || r == rings ? 0.0 : std::sin(th), ct = r == rings ? -1.0 : std::cos(th);
     for (int s = 0; s <= segments; ++s) {
-      const double ph = 2.0 * kPi * s / segments;
-      const Vec3 u(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      const double ph = 2.0 * kPi * (s % segments) / segments;
+      const Vec3 u(st * std::cos(ph), st * std::sin(ph), ct);
       Vec3 n = cof * u;
       if (n.dot(axes * u) < 0) n = -n;
       if (!(n.norm() > 1e-12)) n = u;
@@ -97,6 +100,7 @@ TriangleMesh ellipsoid(const Vec3& centre, const Mat3& axes, int segments, int r
   // Keep counter-clockwise outside for left-handed axes.
   if (axes.determinant() < 0)
     for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  m.closed = m.outward = axes.determinant() != 0;  // the poles' rings are welded by position
   return m;
 }
 
@@ -114,6 +118,8 @@ TriangleMesh cylinder(const Vec3& a, const Vec3& b, double radius, int segments,
     disc(m, b, e0, e1, radius, segments, false);
     disc(m, a, e0, e1, radius, segments, true);
   }
+  m.closed = caps && radius > 0;
+  m.outward = radius > 0;
   return m;
 }
 
@@ -140,6 +146,7 @@ TriangleMesh cone(const Vec3& base, const Vec3& tip, double radius, int segments
     m.triangles.push_back({first + 2 * k, first + 2 * k1, first + 2 * k + 1});
   }
   disc(m, base, e0, e1, radius, segments, true);
+  m.closed = m.outward = radius > 0;
   return m;
 }
 
@@ -180,6 +187,8 @@ TriangleMesh torus_arc(const Vec3& centre, const Vec3& axis, const Vec3& zero_di
   // Ring (radial, a) runs counter-clockwise about the tangent −(a × radial)…
   // i.e. about −t: flip to keep the outside counter-clockwise.
   for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  m.closed = closed && minor_radius > 0 && major_radius > minor_radius;
+  m.outward = minor_radius > 0 && major_radius > minor_radius;  // an arc: open at its ends (or capped by spheres)
   if (!closed && caps)
     for (double psi : {psi_from, psi_to}) {
       const Vec3 radial = std::cos(psi) * e0 + std::sin(psi) * e1;
@@ -213,6 +222,7 @@ TriangleMesh tube(const std::vector<Vec3>& points, double radius, int segments, 
   }
   for (size_t i = 0; i + 1 < n; ++i)
     stitch(m, static_cast<uint32_t>(i * segments), static_cast<uint32_t>((i + 1) * segments), segments);
+  m.outward = radius > 0;  // open at its ends (or capped by spheres)
   if (caps) {
     m.append(sphere(p.front(), radius, segments, segments / 2));
     m.append(sphere(p.back(), radius, segments, segments / 2));
@@ -254,6 +264,7 @@ TriangleMesh box(const Pose& pose, const Vec3& h) {
         m.triangles.push_back({first, first + 3, first + 2});
       }
     }
+  m.closed = m.outward = h.x() > 0 && h.y() > 0 && h.z() > 0;
   return m;
 }
 

@@ -1,10 +1,14 @@
 // The OpenGL 3.3 core rasterizer: draws a Scene in whatever context is
 // current (OSMesa offscreen; the GUI's GLFW window), through GlApi's
 // function table. Shading follows render/shading.hpp; the key light's hard
-// shadow comes from a shadow map (3×3 PCF); translucent instances are drawn
-// back to front after the opaque ones, back faces first; no AO. Closed
-// meshes (TriangleMesh::closed) are drawn with back faces culled; the
-// shadow map is redrawn only when casters or the key light move.
+// shadow comes from a shadow map (one bilinear comparison: 2×2 PCF);
+// translucent instances are drawn back to front after the opaque ones, back
+// faces first; no AO. Closed meshes (TriangleMesh::closed) are drawn with
+// back faces culled, and so are draw()'s simplified levels of detail of
+// outward ones (TriangleMesh::outward: holes show through); the shadow map
+// is redrawn only when casters or the key light move. One sample per pixel
+// gets FXAA over the screen rectangle of everything but the floor
+// (render/screen_rect.hpp), a plain copy elsewhere.
 #pragma once
 
 #include <functional>
@@ -27,7 +31,9 @@ class GlSceneRenderer {
   // settings.height, multisampled inside, resolved into `target`.
   // lod_error_m > 0: meshes of 4000 triangles and more are drawn, and cast
   // their shadows, simplified within that distance (meshes/mesh_simplify.hpp;
-  // made once per mesh and bound, kept while the mesh lives). render() always draws the full meshes.
+  // made once per mesh and bound, kept while the mesh lives), back faces
+  // culled where the source is outward (a translucent one shows its near
+  // side only). render() always draws the full meshes.
   void draw(const Scene& scene, const RenderSettings& settings, unsigned target = 0, float lod_error_m = 0);
   // Puts the last draw()'s image into `target` again (its FXAA pass or
   // MSAA resolve, at the lower left corner) without drawing the scene: a

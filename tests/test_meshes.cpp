@@ -137,6 +137,29 @@ TEST(Primitives, ClosedMeshesAreOutwardWithTheRightVolume) {
   EXPECT_NEAR(volume(torus), 2 * kPi * kPi * 0.3 * 0.02 * 0.02, 0.03 * 2 * kPi * kPi * 0.3 * 0.02 * 0.02);
   const TriangleMesh lathed = lathe({{0, 0}, {0.1, 0}, {0.1, 0}, {0.1, 0.2}, {0.1, 0.2}, {0, 0.2}}, 64);
   EXPECT_GT(volume(lathed), 0);
+
+  // The flags the primitives set agree with mark_closed (an independent edge
+  // count); pieces put together by append stay closed where each is.
+  Mat3 left_handed = Mat3::Identity();
+  left_handed(2, 2) = -0.1;
+  for (const TriangleMesh& m :
+       {s, b, c, cone(Vec3(0, 0, 0), Vec3(0, 0, 1), 0.3, 32), torus, ellipsoid(Vec3(0, 1, 0), left_handed, 24, 12),
+        arrow(Vec3(0, 0, 0), Vec3(0.1, 0.2, 0.3), 0.01), cylinder(Vec3(0, 0, 0), Vec3(0, 0, 1), 0.1, 24, false),
+        torus_arc(Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), 0.3, 0.02, 0.0, 1.0, 16, false)}) {
+    TriangleMesh again = m;
+    mark_closed(again);
+    EXPECT_EQ(m.closed, again.closed) << m.triangle_count() << " triangles";
+    EXPECT_EQ(m.outward, again.outward) << m.triangle_count() << " triangles";
+  }
+  // The triad's arrows touch at the origin (their caps share rim points,
+  // which mark_closed's welding counts as one edge run twice): closed piece by piece.
+  EXPECT_TRUE(triad(Pose{}, 0.1, 0.005).closed);
+  TriangleMesh two = sphere(Vec3(0, 0, 0), 0.1);
+  two.append(sphere(Vec3(0.05, 0, 0), 0.1));  // intersecting: still closed piece by piece
+  EXPECT_TRUE(two.closed);
+  two.append(sphere(Vec3(0, 0, 0), 0.1), Eigen::Affine3f(Eigen::Scaling(-1.0f, 1.0f, 1.0f)));  // mirrored: inside out
+  EXPECT_FALSE(two.closed);
+  EXPECT_FALSE(two.outward);
 }
 
 TEST(Meshes, MarkClosedAgreesWithAnEdgeCount) {
@@ -174,9 +197,9 @@ TEST(Meshes, OutwardAllowsHolesButNotInconsistentWinding) {
   mark_closed(one_turned);
   EXPECT_FALSE(one_turned.closed);
   EXPECT_FALSE(one_turned.outward);
-  closed.append(open);
+  closed.append(open);  // a closed and an open piece: outward, not closed
   EXPECT_FALSE(closed.closed);
-  EXPECT_FALSE(closed.outward);  // appended pieces: say so again with mark_closed
+  EXPECT_TRUE(closed.outward);
 }
 
 TEST(Primitives, EllipsoidLiesOnItsQuadricWithOutwardNormals) {
