@@ -64,7 +64,7 @@ std::unique_ptr<Renderer> gl_or_null(std::string& why) {
 TEST(Png, RoundTripsAndNeverLeavesAPartialFile) {
   Image img(7, 5);
   for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<uint8_t>(i * 37);
-  const fs::path dir = fs::temp_directory_path() / "swivel_png_test";
+  const fs::path dir = test::temp_path("png_test");
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = (dir / "a.png").string();

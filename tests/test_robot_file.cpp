@@ -118,7 +118,7 @@ TEST(RobotFile, ToolErrors) {
 TEST(RobotFile, EmptyFile) { EXPECT_EQ(error_of(""), "r.yaml:1: (file): empty robot file"); }
 
 TEST(RobotFile, CliReportsFileErrorsWithExitTwo) {
-  const std::string path = "/tmp/swivel_bad_robot.yaml";
+  const std::string path = test::temp_path("bad_robot") + ".yaml";
   std::ofstream(path) << test::replace_once(kGood, "  d_ew: 0.4", "  d_ew: -1");
   const auto r = test::run_swivel("fk --q 0,0,0,0,0,0,0 --robot " + path);
   EXPECT_EQ(r.code, 2);

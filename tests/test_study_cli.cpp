@@ -9,6 +9,7 @@
 
 #include "analysis/study_results.hpp"
 #include "tests/cli_run.hpp"
+#include "tests/test_support.hpp"
 
 using namespace swivel;
 using nlohmann::json;
@@ -47,7 +48,7 @@ placement:
 )";
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = "/tmp/swivel_test_" + name;
+  const std::string path = test::temp_path(name);
   std::ofstream(path) << text;
   return path;
 }
@@ -56,7 +57,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
 
 TEST(StudyCli, WritesEveryTableAndTheSummary) {
   const std::string file = write_temp("small.yaml", kSmall);
-  const std::string dir = "/tmp/swivel_test_small_out";
+  const std::string dir = test::temp_path("study_out");
   std::filesystem::remove_all(dir);
   const auto r = test::run_swivel("study " + file + " -o " + dir);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -78,27 +79,32 @@ TEST(StudyCli, WritesEveryTableAndTheSummary) {
   // No temporary files are left behind.
   for (const auto& e : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+  std::filesystem::remove_all(dir);
 }
 
 TEST(StudyCli, SameBytesWhateverTheThreadCount) {
   const std::string file = write_temp("small2.yaml", kSmall);
-  const auto a = test::run_swivel("study " + file + " -o /tmp/swivel_test_t1");
+  const std::string t1 = test::temp_path("study_t1"), t2 = test::temp_path("study_t2");
+  const auto a = test::run_swivel("study " + file + " -o " + t1);
   ASSERT_EQ(a.code, 0) << a.err;
-  std::string cmd = "study " + file + " -o /tmp/swivel_test_t2";
+  std::string cmd = "study " + file + " -o " + t2;
   setenv("SWIVEL_THREADS", "1", 1);
   const auto b = test::run_swivel(cmd);
   unsetenv("SWIVEL_THREADS");
   ASSERT_EQ(b.code, 0) << b.err;
   for (const char* f : {"maps.csv", "profile.csv", "plan.csv", "placement.csv", "best_plan.csv"})
-    EXPECT_EQ(test::slurp(std::string("/tmp/swivel_test_t1/") + f), test::slurp(std::string("/tmp/swivel_test_t2/") + f)) << f;
+    EXPECT_EQ(test::slurp(t1 + "/" + f), test::slurp(t2 + "/" + f)) << f;
+  std::filesystem::remove_all(t1);
+  std::filesystem::remove_all(t2);
 }
 
 TEST(StudyCli, BadStudyFileExitsTwoWithOneLine) {
   const std::string file = write_temp("bad.yaml", std::string(kSmall).replace(std::string(kSmall).find("k_u"), 3, "k_zz"));
-  const auto r = test::run_swivel("study " + file + " -o /tmp/swivel_test_bad");
+  const std::string bad_out = test::temp_path("study_bad");
+  const auto r = test::run_swivel("study " + file + " -o " + bad_out);
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, file + ":13: metric.kind: unknown metric 'k_zz' (allowed: k_xx, k_u, yoshikawa, M, c_tot)\n");
-  EXPECT_FALSE(std::filesystem::exists("/tmp/swivel_test_bad/maps.csv"));
+  EXPECT_FALSE(std::filesystem::exists(bad_out + "/maps.csv"));
   const auto missing = test::run_swivel("study /nonexistent.yaml");
   EXPECT_EQ(missing.code, 2);
   EXPECT_EQ(missing.err, "/nonexistent.yaml:0: (file): cannot open study file\n");

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -37,6 +40,12 @@ inline std::string replace_once(std::string s, const std::string& from, const st
   const auto at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return s.replace(at, from.size(), to);
+}
+
+// A path in the temporary directory that no other test process uses:
+// swivel_<name>_<pid> (tests run in parallel under ctest -j).
+inline std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("swivel_" + name + "_" + std::to_string(::getpid()))).string();
 }
 
 }  // namespace swivel::test

@@ -28,37 +28,43 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 // The checks above for one matrix; returns the number of sweeps.
-int check_against_eigen(const Mat6& A, const char* what) {
+template <int N>
+int check_against_eigen(const Eigen::Matrix<double, N, N>& A, const char* what) {
+  using Mat = Eigen::Matrix<double, N, N>;
+  using Vec = Eigen::Matrix<double, N, 1>;
   SCOPED_TRACE(what);
-  const SymmetricEigen<6> e = symmetric_eigen(A);
-  const Eigen::SelfAdjointEigenSolver<Mat6> ref(A);
-  const Vec6 lambda_ref = ref.eigenvalues().reverse();  // descending
-  const double lambda_max = std::max(std::abs(lambda_ref[0]), std::abs(lambda_ref[5]));
-  const double norm = A.norm();
-  for (int i = 0; i < 6; ++i) {
+  const SymmetricEigen<N> e = symmetric_eigen(A);
+  const Mat S = 0.5 * (A + A.transpose());
+  const Eigen::SelfAdjointEigenSolver<Mat> ref(S);
+  const Vec lambda_ref = ref.eigenvalues().reverse();  // descending
+  const double lambda_max = std::max(std::abs(lambda_ref[0]), std::abs(lambda_ref[N - 1]));
+  const double norm = S.norm();
+  for (int i = 0; i < N; ++i) {
     EXPECT_LE(std::abs(e.values[i] - lambda_ref[i]), 1e-12 * lambda_max) << "i " << i;
     if (i > 0) {
       EXPECT_GE(e.values[i - 1], e.values[i]);
     }
   }
-  const Mat6& V = e.vectors;
-  EXPECT_LE((V * e.values.asDiagonal() * V.transpose() - A).norm(), 1e-12 * norm);
-  EXPECT_LE((V.transpose() * V - Mat6::Identity()).cwiseAbs().maxCoeff(), 1e-13);
-  for (int i = 0; i < 6; ++i) {
+  const Mat& V = e.vectors;
+  EXPECT_LE((V * e.values.asDiagonal() * V.transpose() - S).norm(), 1e-12 * norm);
+  EXPECT_LE((V.transpose() * V - Mat::Identity()).cwiseAbs().maxCoeff(), 1e-13);
+  for (int i = 0; i < N; ++i) {
     // Sign convention: the largest-magnitude component (the first of equal
     // ones) positive.
     int k = 0;
     V.col(i).cwiseAbs().maxCoeff(&k);
     EXPECT_GT(V(k, i), 0.0);
     double gap = INFINITY;
-    for (int j = 0; j < 6; ++j)
+    for (int j = 0; j < N; ++j)
       if (j != i) gap = std::min(gap, std::abs(lambda_ref[i] - lambda_ref[j]));
     if (gap >= 1e-3 * lambda_max) {
-      EXPECT_GE(std::abs(V.col(i).dot(ref.eigenvectors().col(5 - i))), 1.0 - 1e-9) << "i " << i;
+      EXPECT_GE(std::abs(V.col(i).dot(ref.eigenvectors().col(N - 1 - i))), 1.0 - 1e-9) << "i " << i;
     }
   }
   return e.sweeps;
 }
+
+int check_against_eigen(const Mat6& A, const char* what) { return check_against_eigen<6>(A, what); }
 
 Mat6 random_orthogonal(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
@@ -210,3 +216,4 @@ TEST(SymmetricEigen, ZeroDiagonalAndScaledMatrices) {
     EXPECT_TRUE(x.values.array().isNaN().all()) << bad;
   }
 }
+
