@@ -54,14 +54,21 @@ std::vector<double> parse_list(const std::string& option, const std::string& tex
   return out;
 }
 
+double checked_angle(const std::string& what, double rad, double v, const CommonArgs& common) {
+  // 1e308 deg is a finite number but an infinite angle in rad: the test is on rad.
+  if (!(std::abs(rad) <= kMaxAngleRad)) {
+    char b[160];
+    std::snprintf(b, sizeof b, ": out of range, got %.6g %s (allowed: |angle| <= %.0f rad = %.0f deg)", v, common.unit(),
+                  kMaxAngleRad, kMaxAngleRad * 180 / kPi);
+    throw InputError(what + b);
+  }
+  return rad;
+}
+
 Joints parse_joints(const std::string& option, const std::string& text, const CommonArgs& common) {
   const auto v = parse_list(option, text, 7, std::string("Q1,...,Q7 in ") + common.unit());
   Joints q;
-  for (int i = 0; i < 7; ++i) {
-    q[i] = common.angle_in(v[i]);
-    // 1e308 deg is a finite number but an infinite angle in rad.
-    if (!std::isfinite(q[i])) throw InputError(option + ": Q" + std::to_string(i + 1) + " is out of range (allowed: finite angles)");
-  }
+  for (int i = 0; i < 7; ++i) q[i] = checked_angle(option + " Q" + std::to_string(i + 1), common.angle_in(v[i]), v[i], common);
   return q;
 }
 
@@ -89,8 +96,9 @@ Pose PoseArgs::pose(const CommonArgs& common) const {
     pose.R = svd.matrixU() * svd.matrixV().transpose();
   } else if (!rpy.empty()) {
     const auto a = parse_list("--rpy", rpy, 3, std::string("ROLL,PITCH,YAW in ") + common.unit());
-    const Vec3 rpy_rad(common.angle_in(a[0]), common.angle_in(a[1]), common.angle_in(a[2]));
-    if (!rpy_rad.allFinite()) throw InputError("--rpy: an angle is out of range (allowed: finite angles)");
+    Vec3 rpy_rad;
+    for (int i = 0; i < 3; ++i)
+      rpy_rad[i] = checked_angle(std::string("--rpy ") + "RPY"[i], common.angle_in(a[i]), a[i], common);
     pose.R = rotation_from_rpy(rpy_rad);
   } else {
     throw InputError("--rotation: missing (allowed: --rotation R11,...,R33 or --rpy R,P,Y)");

@@ -25,6 +25,14 @@ struct CommonArgs {
   PsiReference reference() const;
 };
 
+// Angles given on the command line, in rad: at most 1000 rad (≈ 159 turns,
+// 57 296°) either way. Beyond it an angle is a typo, and its digits would
+// carry into every printed number (1e300 rad).
+constexpr double kMaxAngleRad = 1000.0;
+// `rad` itself, or InputError "WHAT: out of range, got V UNIT (allowed: |angle| <= …)"
+// with v as the user gave it.
+double checked_angle(const std::string& what, double rad, double v, const CommonArgs& common);
+
 // "A,B,C" → numbers; throws InputError "--OPTION: problem (allowed: ...)".
 std::vector<double> parse_list(const std::string& option, const std::string& text, size_t count,
                                const std::string& allowed);

@@ -49,7 +49,7 @@ int run_gui(const GuiArgs& a) {
   wo.snapshot_prefix = a.snapshot_prefix;
   wo.layout_file = a.layout_file;
   if (a.gc < 0 || a.gc > 7) throw InputError("--gc: " + std::to_string(a.gc) + " (allowed: 0..7)");
-  if (!std::isfinite(a.psi)) throw InputError("--psi: not a finite number");
+  checked_angle("--psi", a.common.angle_in(a.psi), a.psi, a.common);
 
   gui::GuiState s;
   const OverlaySet ov = parse_overlays(a.overlays);
@@ -69,7 +69,8 @@ int run_gui(const GuiArgs& a) {
   }
   if (!a.rpy.empty()) {
     const auto r = parse_list("--rpy", a.rpy, 3, "ROLL,PITCH,YAW");
-    s.rpy_rad = Vec3(a.common.angle_in(r[0]), a.common.angle_in(r[1]), a.common.angle_in(r[2]));
+    for (int i = 0; i < 3; ++i)
+      s.rpy_rad[i] = checked_angle(std::string("--rpy ") + "RPY"[i], a.common.angle_in(r[i]), r[i], a.common);
   }
   s.psi = wrap_angle(a.common.angle_in(a.psi));
   s.gc = a.gc;

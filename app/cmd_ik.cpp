@@ -43,8 +43,7 @@ void add_ik_command(CLI::App& app, Action& action) {
         throw InputError("--frame: unknown frame '" + a->frame + "' (allowed: flange, tcp)");
       }
       const std::vector<int> gcs = parse_gc(a->gc);
-      if (!std::isfinite(a->psi)) throw InputError("--psi: not a finite number");
-      const double psi = a->common.angle_in(a->psi);
+      const double psi = checked_angle("--psi", a->common.angle_in(a->psi), a->psi, a->common);
       const SwivelForms forms = swivel_forms(robot, pose, ref);
       if (forms.reach != Reach::Ok) throw InputError(reach_message(robot, forms));
       std::vector<IkSolution> sols;

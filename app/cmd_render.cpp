@@ -202,7 +202,7 @@ int run_render(const RenderArgs& a) {
       const Pose pose = pa.pose(a.common);
       const auto gcs = parse_gc(a.gc);
       if (gcs.size() != 1) throw InputError("--gc: render draws one configuration (allowed: 0..7)");
-      if (!std::isfinite(a.psi)) throw InputError("--psi: not a finite number");
+      checked_angle("--psi", a.common.angle_in(a.psi), a.psi, a.common);
       const SwivelForms forms = swivel_forms(robot, pose, ref);
       if (forms.reach != Reach::Ok) throw InputError(reach_message(robot, forms));
       const IkSolution s = joints_at(robot, forms, a.common.angle_in(a.psi), gcs[0]);

@@ -355,8 +355,14 @@ TEST(EdgeInput, DirectoriesAreNotRobotOrStudyFiles) {
 
 TEST(EdgeInput, CliNumbersThatOverflowAreErrorsNotNan) {
   // 1e308 deg is finite but Inf in rad: fk printed inf and nan with exit 0.
-  expect_cli_error("fk --deg --q 1e308,0,0,0,0,0,0", "--q: Q1 is out of range");
-  expect_cli_error("ik --deg --position 0.5,0,0.6 --rpy 0,1e308,0 --psi 0", "--rpy: an angle is out of range");
+  expect_cli_error("fk --deg --q 1e308,0,0,0,0,0,0", "--q Q1: out of range, got 1e+308 deg (allowed: |angle| <= 1000 rad");
+  expect_cli_error("ik --deg --position 0.5,0,0.6 --rpy 0,1e308,0 --psi 0", "--rpy P: out of range, got 1e+308 deg");
+  // Huge but finite angles in rad were taken and their digits printed.
+  expect_cli_error("fk --q 0,0,1e300,0,0,0,0", "--q Q3: out of range, got 1e+300 rad (allowed: |angle| <= 1000 rad = 57296 deg)");
+  expect_cli_error("ik --position 0.5,0,0.6 --rpy 0,0,0 --psi 1e300", "--psi: out of range, got 1e+300 rad");
+  expect_cli_error("render --position 0.5,0,0.6 --rpy 0,0,0 --psi -2000 -o x.png", "--psi: out of range, got -2000 rad");
+  expect_cli_error("stiffness --q 0,0,0,0,0,0,1001", "--q Q7: out of range");
+  EXPECT_EQ(test::run_swivel("fk --q 0,0,0,0,0,0,999").code, 0);  // within the range: taken
   // 1e308 m: the shoulder-wrist distance overflowed to "inf m" in the message.
   expect_cli_error("ik --position 1e308,1e308,0 --rpy 0,0,0 --psi 0", "--position: out of range");
   expect_cli_error("arcs --position 0.5,0,nan --rpy 0,0,0", "--position: 'nan' is not finite");
