@@ -28,3 +28,9 @@ target_include_directories(swivel_analysis PUBLIC ${CMAKE_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(swivel_analysis PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)
 target_compile_definitions(swivel_analysis PRIVATE SWIVEL_ASSET_DIR="${SWIVEL_ASSET_DIR}")
+# The Jacobi solver's rotations select between results instead of
+# branching per pair; with errno set by std::sqrt GCC keeps a branch (and a
+# libm call) after every square root. No result changes: only errno is not
+# written (analysis/symmetric_eigen.cpp, docs/performance.md issue 3).
+set_source_files_properties(symmetric_eigen.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>")

@@ -13,28 +13,11 @@
 namespace swivel {
 namespace {
 
-// The eigen-decomposition of A = J Jᵀ as an ellipsoid (seed 001 eqs.
-// (3.15)–(3.22)): eigenvalues λ descending, unit eigenvectors as columns.
-// 6×6: cyclic Jacobi, parallel ordering (analysis/symmetric_eigen.hpp),
-// ~1.4× faster here than Householder + implicit QR (docs/performance.md).
-// 3×3: Eigen's closed-form (trigonometric) solver, ~3× faster
-// than its QR iteration, residual ‖A V − V Λ‖ ~ 1e-15·‖A‖ in the tests;
-// ascending, so read backwards.
+// The ellipsoid of A = J Jᵀ from its eigenvalues λ (descending) and unit
+// eigenvectors V (columns; symmetric_eigen's sign: the largest-magnitude
+// component positive) — seed 001 eqs. (3.15)–(3.22).
 template <int N>
-ManipEllipsoid<N> ellipsoid_of(const Eigen::Matrix<double, N, N>& A) {
-  using Mat = Eigen::Matrix<double, N, N>;
-  Eigen::Matrix<double, N, 1> lambda;  // descending
-  Mat V;
-  if constexpr (N == 3) {
-    Eigen::SelfAdjointEigenSolver<Mat> es;
-    es.computeDirect(0.5 * (A + A.transpose()));
-    lambda = es.eigenvalues().reverse();
-    V = es.eigenvectors().rowwise().reverse();
-  } else {
-    const SymmetricEigen<N> es = symmetric_eigen(A);  // reads ½(A + Aᵀ)
-    lambda = es.values;
-    V = es.vectors;
-  }
+ManipEllipsoid<N> ellipsoid_of(const Eigen::Matrix<double, N, 1>& lambda, const Eigen::Matrix<double, N, N>& V) {
   ManipEllipsoid<N> e;
   const double lambda_max = std::max(0.0, lambda[0]);
   // Eigenvalues of J Jᵀ carry absolute errors ~ ε·λ_max: below 8ε·λ_max the
@@ -46,15 +29,37 @@ ManipEllipsoid<N> ellipsoid_of(const Eigen::Matrix<double, N, N>& A) {
     e.sigma[i] = l > zero ? std::sqrt(l) : 0.0;
     e.force[i] = e.sigma[i] > 0 ? 1.0 / e.sigma[i] : std::numeric_limits<double>::infinity();
     e.yoshikawa *= e.sigma[i];
-    Eigen::Matrix<double, N, 1> v = V.col(i);
-    int k = 0;
-    v.cwiseAbs().maxCoeff(&k);
-    if (v[k] < 0) v = -v;
-    e.axes.col(i) = v.array() + 0.0;  // −0 → +0 for printing
   }
+  e.axes = V;
   if constexpr (N == 3) e.axes.col(2) = e.axes.col(0).cross(e.axes.col(1)).array() + 0.0;
   e.inverse_condition = e.sigma[0] > 0 ? e.sigma[N - 1] / e.sigma[0] : 0.0;
   return e;
+}
+
+// 6×6: cyclic Jacobi, parallel ordering (analysis/symmetric_eigen.hpp),
+// ~1.8× faster here than Householder + implicit QR (docs/performance.md).
+// + 0.0 writes −0 as +0 (for printing).
+ManipEllipsoid<6> ellipsoid_of(const Eigen::Matrix<double, 6, 6>& A) {
+  const SymmetricEigen<6> es = symmetric_eigen(A);  // reads ½(A + Aᵀ)
+  Eigen::Matrix<double, 6, 6> V = es.vectors.array() + 0.0;
+  return ellipsoid_of<6>(es.values, V);
+}
+
+// 3×3: Eigen's closed-form (trigonometric) solver, ~3× faster than its QR
+// iteration, residual ‖A V − V Λ‖ ~ 1e-15·‖A‖ in the tests; ascending, so
+// read backwards, and signed here: the largest-magnitude component (the
+// first of equal ones) positive, −0 written as +0 (for printing).
+ManipEllipsoid<3> ellipsoid_of(const Mat3& A) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es;
+  es.computeDirect(0.5 * (A + A.transpose()));
+  Mat3 V = es.eigenvectors().rowwise().reverse();
+  for (int i = 0; i < 3; ++i) {
+    int k = 0;
+    V.col(i).cwiseAbs().maxCoeff(&k);
+    if (V(k, i) < 0) V.col(i) = -V.col(i);
+    V.col(i) = V.col(i).array() + 0.0;
+  }
+  return ellipsoid_of<3>(es.eigenvalues().reverse(), V);
 }
 
 // The wrist centre W = p_7 − d_wf·z_6 read off J, without a second pass of
@@ -86,13 +91,13 @@ PositionJacobian position_jacobian(const Jacobian& J, double d_wf_m) {
 Mat3 orientation_jacobian(const Jacobian& J) { return J.block<3, 3>(3, 4); }  // seed 001 eq. (3.12), ω rows
 
 ManipEllipsoid<6> manipulability_ellipsoid(const Jacobian& J) {
-  return ellipsoid_of<6>(J * J.transpose());  // seed 001 eqs. (3.7)–(3.8)
+  return ellipsoid_of(Eigen::Matrix<double, 6, 6>(J * J.transpose()));  // seed 001 eqs. (3.7)–(3.8)
 }
 ManipEllipsoid<3> manipulability_ellipsoid(const PositionJacobian& Jp) {
-  return ellipsoid_of<3>(Jp * Jp.transpose());  // seed 001 eqs. (3.9), (3.15)
+  return ellipsoid_of(Mat3(Jp * Jp.transpose()));  // seed 001 eqs. (3.9), (3.15)
 }
 ManipEllipsoid<3> manipulability_ellipsoid(const Mat3& Jo) {
-  return ellipsoid_of<3>(Jo * Jo.transpose());  // seed 001 eq. (3.11)
+  return ellipsoid_of(Mat3(Jo * Jo.transpose()));  // seed 001 eq. (3.11)
 }
 
 Manipulability manipulability(const Jacobian& J, double d_wf_m, const Vec3& wrist) {

@@ -20,8 +20,8 @@
 // relative) and c = 1 − t²/2 + 3t⁴/8 − 5t⁶/16 (< 1e-19) need one division
 // and no square root.
 //
-// Ordering: the parallel ("round-robin", circle) ordering of GVL §8.5.5 for
-// n = 6: index 5 stays, 0…4 move round; each of the 5 steps of a sweep
+// Ordering, 6×6: the parallel ("round-robin", circle) ordering of GVL
+// §8.5.5: index 5 stays, 0…4 move round; each of the 5 steps of a sweep
 // rotates 3 disjoint pairs. Their angles depend only on their own 2×2
 // diagonal blocks, so the three are computed side by side (independent
 // square-root/division chains: the CPU overlaps them), then applied as one
@@ -38,12 +38,59 @@
 // 1e-15·‖A‖_F. Then each diagonal entry is within off(A) of an eigenvalue
 // (Weyl) and ‖V diag(A) Vᵀ − A₀‖_F ≤ off(A) plus the rounding of the
 // rotations (a few ε·‖A‖ per sweep). For J Jᵀ of the iiwa 7 at random q
-// within the limits: 4–5 sweeps (3 for a few).
+// within the limits: 4–5 sweeps (3 for a few), or one fewer with the final
+// step below.
+//
+// Final first-order step. Near convergence A = D + E (D diagonal, E the
+// off-diagonal part, ω = ‖E‖_F) and the rotations of one more sweep are
+// tiny. Instead of that sweep, take T antisymmetric with
+//   T_pq = −T_qp = a_pq/(a_qq − a_pp)   (p < q; 0 for the skipped pairs),
+// the first-order tangent of each rotation, θ = ‖T‖_F, and stop with
+// Λ = D, Ṽ = V(I + T). With Tᵀ = −T and the choice of T, E + DT − TD
+// vanishes off the diagonal except on the skipped pairs (E_s), and its
+// diagonal is 0, so
+//   A₀Ṽ − ṼD = V(E + AT − TD) = V(E_s + ET),
+//   ṼᵀA₀Ṽ = (I − T)A(I + T) = D + E_s + ET − TE − TAT,
+//   ṼᵀṼ = I + TᵀT,
+// hence (Weyl for D + E_s + F, F = ET − TE − TAT, ‖F‖_F ≤ 2ωθ + θ²‖A‖_F;
+// Ostrowski's theorem for the congruence by Ṽ, σ(Ṽ)² ∈ [1, 1 + θ²]): every
+// sorted d_i is within ‖E_s‖_F + 2ωθ + 2θ²‖A‖_F of the i-th eigenvalue, the
+// residual ‖A₀Ṽ − ṼD‖_F ≤ ‖E_s‖_F + ωθ and ‖ṼᵀṼ − I‖₂ ≤ θ². The step is
+// taken only when θ ≤ 1e-8 and ‖E_s‖_F + 2ωθ + 2θ²‖A‖_F ≤ 1e-15·‖A‖_F:
+// the bounds of the convergence test above, orthonormality to 1e-16, at
+// the cost of 15 independent divisions and one V·T product instead of
+// a sweep. It is tried once ω ≤ 1e-7·‖A‖_F (before that θ ≤ 1e-8 cannot
+// hold unless the eigenvalues are spread far beyond ‖A‖_F, impossible).
+// Close eigenvalues make θ large, and the iteration goes on with sweeps,
+// which rotate such pairs exactly. For J Jᵀ of the iiwa 7 it ends about
+// half the problems one sweep earlier (4.39 → 3.92 full sweeps on average).
 //
 // Scaling: when the largest |a_ij| is outside [1e-100, 1e100], A is scaled
 // by a power of two (exact) into it first, so that d² + 4a_pq² neither
 // overflows nor underflows for the pairs above the threshold, and the
 // eigenvalues are scaled back.
+//
+// Code shape. The solver is latency-bound: each step waits for the square
+// roots and divisions of the one before. So the three rotations of a step
+// are computed side by side with selects instead of a branch per pair (a
+// skipped pair's lanes are computed and thrown away), one branch per step
+// chooses the series or the full formula for all three, and every index is
+// a compile-time constant. This file is built with -fno-math-errno
+// (analysis/CMakeLists.txt): with errno, GCC follows every std::sqrt with a
+// test and a libm call for negative arguments, and cannot turn the selects
+// into branch-free code (measured: 1.5× slower). No value changes.
+//
+// Instruction sets: the iteration is compiled twice, for x86-64-v3 (AVX2,
+// FMA: the fused multiply-adds shorten every step's dependency chain, and
+// the V updates use 4-wide registers) and for the baseline (SSE2), and the
+// loader picks the first the CPU runs (GCC/Clang function multiversioning,
+// target_clones, an ifunc resolved once at load; x86-64 only, elsewhere
+// the plain build). No Eigen type crosses into the cloned function, so
+// Eigen's alignment ABI (decided at compile time by -m flags, not by the
+// target attribute) stays that of the rest of the build. Define
+// SWIVEL_NO_TARGET_CLONES to build the baseline only. The two give results
+// equal to rounding, not bit for bit (FMA rounds once); a given machine
+// always takes the same one.
 
 namespace swivel {
 namespace {
@@ -56,15 +103,23 @@ namespace {
 #define SWIVEL_ALWAYS_INLINE inline
 #endif
 
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(SWIVEL_NO_TARGET_CLONES)
+#define SWIVEL_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SWIVEL_TARGET_CLONES
+#endif
+
 struct Rotation {
   double c = 1, s = 0, t = 0;
 };
 
 constexpr double kSkip = 1e-20;        // × ‖A‖_F: pairs not rotated
 constexpr double kStop = 1e-15;        // × ‖A‖_F: off-diagonal norm at stop
-constexpr double kSmallAngle = 1e-2;   // |2a_pq/d| below: series for t, c
+constexpr double kTryFinal = 1e-7;     // × ‖A‖_F: off-diagonal norm from which the final step is tried
+constexpr double kFinalTheta = 1e-8;   // ‖T‖_F of the final step at most
+constexpr double kSmallAngle = 1e-2;   // |2a_pq/d| below: series for t, s, c
 
-inline Rotation rotation_full(double app, double aqq, double apq) {
+SWIVEL_ALWAYS_INLINE Rotation rotation_full(double app, double aqq, double apq) {
   const double d = aqq - app;
   const double r = std::sqrt(d * d + 4.0 * apq * apq);
   const double u = std::abs(d) + r;
@@ -73,15 +128,14 @@ inline Rotation rotation_full(double app, double aqq, double apq) {
   return {u * h, y * h, y / u};
 }
 
-inline Rotation rotation_small(double app, double aqq, double apq) {
+SWIVEL_ALWAYS_INLINE Rotation rotation_small(double app, double aqq, double apq) {
   const double x = 2.0 * apq / (aqq - app), x2 = x * x;
   const double t = 0.5 * x * (1.0 - x2 * (0.25 - x2 * (0.125 - x2 * (5.0 / 64.0))));
   const double t2 = t * t;
   const double c = 1.0 - t2 * (0.5 - t2 * (0.375 - t2 * (5.0 / 16.0)));
   return {c, t * c, t};
 }
-
-inline bool is_small(double app, double aqq, double apq) {
+SWIVEL_ALWAYS_INLINE bool is_small(double app, double aqq, double apq) {
   return std::abs(2.0 * apq) < kSmallAngle * std::abs(aqq - app);
 }
 
@@ -92,8 +146,10 @@ struct Jacobi {
   double a[N][N];
   double v[N][N];
   double scale = 1;     // A = scale · (the matrix iterated on)
+  double fro = 0;       // ‖A‖_F / scale
   double skip = 0;      // |a_pq| ≤ skip: not rotated
   double stop2 = 0;     // Σ_{i<j} a_ij² ≤ stop2: converged
+  double final2 = 0;    // Σ_{i<j} a_ij² ≤ final2: try the final step
   int sweeps = 0;
   bool done = false;
 
@@ -119,22 +175,55 @@ struct Jacobi {
       done = true;
       return;
     }
-    skip = kSkip * std::sqrt(fro2);
+    fro = std::sqrt(fro2);
+    skip = kSkip * fro;
     stop2 = 0.5 * kStop * kStop * fro2;
+    final2 = 0.5 * kTryFinal * kTryFinal * fro2;
     check();
   }
 
-  void check() {
+  SWIVEL_ALWAYS_INLINE void check() {
     double off = 0;
     for (int i = 0; i < N; ++i)
       for (int j = i + 1; j < N; ++j) off += a[i][j] * a[i][j];
     done = !(off > stop2) || sweeps >= kJacobiMaxSweeps;
+    if (!done && off <= final2) try_final_step(off);
   }
 
-  double& at(int i, int j) { return i < j ? a[i][j] : a[j][i]; }
+  // The final first-order step (see the top of this file), when its bound
+  // holds.
+  SWIVEL_ALWAYS_INLINE void try_final_step(double off) {
+    double T[N][N];
+    double theta2 = 0, skipped2 = 0;
+    for (int i = 0; i < N; ++i) {
+      T[i][i] = 0;
+      for (int j = i + 1; j < N; ++j) {
+        const double e = a[i][j];
+        const bool rotated = std::abs(e) > skip;
+        const double t = rotated ? e / (a[j][j] - a[i][i]) : 0.0;
+        T[i][j] = t;
+        T[j][i] = -t;
+        theta2 += t * t;
+        skipped2 += rotated ? 0.0 : e * e;
+      }
+    }
+    // Frobenius norms: entries (i, j) and (j, i) both count.
+    const double theta = std::sqrt(2.0 * theta2), omega = std::sqrt(2.0 * off);
+    const double bound = std::sqrt(2.0 * skipped2) + 2.0 * omega * theta + 2.0 * theta * theta * fro;
+    if (!(theta <= kFinalTheta && bound <= kStop * fro)) return;  // also false for a NaN or ∞ t
+    double w[N][N];  // Ṽ = V (I + T), by columns: ṽ_j = v_j + Σ_i T_ij v_i
+    for (int j = 0; j < N; ++j) {
+      for (int r = 0; r < N; ++r) w[j][r] = v[j][r];
+      for (int i = 0; i < N; ++i)
+        for (int r = 0; r < N; ++r) w[j][r] += T[i][j] * v[i][r];
+    }
+    for (int j = 0; j < N; ++j)
+      for (int r = 0; r < N; ++r) v[j][r] = w[j][r];
+    done = true;
+  }
 
   // Columns p, q of V ← V·J.
-  void rotate_v(int p, int q, const Rotation& g) {
+  SWIVEL_ALWAYS_INLINE void rotate_v(int p, int q, const Rotation& g) {
     for (int r = 0; r < N; ++r) {
       const double x = v[p][r], y = v[q][r];
       v[p][r] = g.c * x - g.s * y;
@@ -142,18 +231,15 @@ struct Jacobi {
     }
   }
 
-  // The 2×2 block of pair (p, q) after its rotation.
-  Rotation rotate_diagonal(int p, int q, bool small) {
+  // The 2×2 block of pair (p, q) after its rotation g.
+  SWIVEL_ALWAYS_INLINE void rotate_diagonal(int p, int q, const Rotation& g) {
     const double apq = a[p][q];
-    Rotation g;
-    if (std::abs(apq) > skip) g = small ? rotation_small(a[p][p], a[q][q], apq) : rotation_full(a[p][p], a[q][q], apq);
     a[p][p] -= g.t * apq;
     a[q][q] += g.t * apq;
     a[p][q] = 0;
-    return g;
   }
 
-  void end_sweep() {
+  SWIVEL_ALWAYS_INLINE void end_sweep() {
     ++sweeps;
     check();
   }
@@ -169,35 +255,83 @@ constexpr Pair kRounds6[5][3] = {{{0, 5}, {1, 4}, {2, 3}},
                                  {{3, 5}, {2, 4}, {0, 1}},
                                  {{4, 5}, {0, 3}, {1, 2}}};
 
-template <int R>
-SWIVEL_ALWAYS_INLINE void round6(Jacobi<6>& J) {
-  constexpr Pair P[3] = {kRounds6[R][0], kRounds6[R][1], kRounds6[R][2]};
-  bool small = true;  // one branch for the three: & and |, not && and ||
-  for (int k = 0; k < 3; ++k) {
-    const int p = P[k].p, q = P[k].q;
-    small &= static_cast<bool>(int(is_small(J.a[p][p], J.a[q][q], J.a[p][q])) | int(!(std::abs(J.a[p][q]) > J.skip)));
-  }
-  Rotation g[3];
-  for (int k = 0; k < 3; ++k) g[k] = J.rotate_diagonal(P[k].p, P[k].q, small);
-  // Off-diagonal blocks between pairs k < l: B ← J_kᵀ B J_l.
-  for (int k = 0; k < 3; ++k)
-    for (int l = k + 1; l < 3; ++l) {
-      double& b00 = J.at(P[k].p, P[l].p);
-      double& b01 = J.at(P[k].p, P[l].q);
-      double& b10 = J.at(P[k].q, P[l].p);
-      double& b11 = J.at(P[k].q, P[l].q);
-      const Rotation& gk = g[k];
-      const Rotation& gl = g[l];
-      const double x00 = gl.c * b00 - gl.s * b01, x01 = gl.s * b00 + gl.c * b01;
-      const double x10 = gl.c * b10 - gl.s * b11, x11 = gl.s * b10 + gl.c * b11;
-      b00 = gk.c * x00 - gk.s * x10;
-      b10 = gk.s * x00 + gk.c * x10;
-      b01 = gk.c * x01 - gk.s * x11;
-      b11 = gk.s * x01 + gk.c * x11;
-    }
-  for (int k = 0; k < 3; ++k) J.rotate_v(P[k].p, P[k].q, g[k]);
+// Entry (I, J) of the upper triangle, resolved at compile time.
+template <int I, int J>
+SWIVEL_ALWAYS_INLINE double& entry(Jacobi<6>& M) {
+  if constexpr (I < J)
+    return M.a[I][J];
+  else
+    return M.a[J][I];
 }
 
+// Round R, the off-diagonal block between its pairs K < L: B ← J_Kᵀ B J_L.
+// Every index is a compile-time constant, so the 21 entries stay at fixed
+// places (registers or fixed stack slots) with no address arithmetic.
+template <int R, int K, int L>
+SWIVEL_ALWAYS_INLINE void rotate_block(Jacobi<6>& J, const Rotation& gk, const Rotation& gl) {
+  constexpr int pk = kRounds6[R][K].p, qk = kRounds6[R][K].q;
+  constexpr int pl = kRounds6[R][L].p, ql = kRounds6[R][L].q;
+  double& b00 = entry<pk, pl>(J);
+  double& b01 = entry<pk, ql>(J);
+  double& b10 = entry<qk, pl>(J);
+  double& b11 = entry<qk, ql>(J);
+  const double x00 = gl.c * b00 - gl.s * b01, x01 = gl.s * b00 + gl.c * b01;
+  const double x10 = gl.c * b10 - gl.s * b11, x11 = gl.s * b10 + gl.c * b11;
+  b00 = gk.c * x00 - gk.s * x10;
+  b10 = gk.s * x00 + gk.c * x10;
+  b01 = gk.c * x01 - gk.s * x11;
+  b11 = gk.s * x01 + gk.c * x11;
+}
+
+template <int R, int K>
+SWIVEL_ALWAYS_INLINE bool pair_is_small(const Jacobi<6>& J) {
+  constexpr int p = kRounds6[R][K].p, q = kRounds6[R][K].q;
+  return static_cast<bool>(int(is_small(J.a[p][p], J.a[q][q], J.a[p][q])) | int(!(std::abs(J.a[p][q]) > J.skip)));
+}
+
+// The rotations of the three pairs of a round, side by side: independent
+// chains (the CPU overlaps them), one branch per round for the series or
+// the full formula, none per pair — a pair with |a_pq| ≤ skip gets the
+// identity by selects.
+SWIVEL_ALWAYS_INLINE void rotations3(const double* app, const double* aqq, const double* apq, double skip, bool small,
+                                     Rotation* g) {
+  if (small) {
+    for (int k = 0; k < 3; ++k) {
+      const Rotation r = rotation_small(app[k], aqq[k], apq[k]);
+      const bool rotate = std::abs(apq[k]) > skip;
+      g[k] = {rotate ? r.c : 1.0, rotate ? r.s : 0.0, rotate ? r.t : 0.0};
+    }
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      const Rotation r = rotation_full(app[k], aqq[k], apq[k]);
+      const bool rotate = std::abs(apq[k]) > skip;
+      g[k] = {rotate ? r.c : 1.0, rotate ? r.s : 0.0, rotate ? r.t : 0.0};
+    }
+  }
+}
+
+template <int R>
+SWIVEL_ALWAYS_INLINE void round6(Jacobi<6>& J) {
+  constexpr Pair P0 = kRounds6[R][0], P1 = kRounds6[R][1], P2 = kRounds6[R][2];
+  // One branch for the three: & and |, not && and ||.
+  const bool small = static_cast<bool>(int(pair_is_small<R, 0>(J)) & int(pair_is_small<R, 1>(J)) &
+                                       int(pair_is_small<R, 2>(J)));
+  const double app[3] = {J.a[P0.p][P0.p], J.a[P1.p][P1.p], J.a[P2.p][P2.p]};
+  const double aqq[3] = {J.a[P0.q][P0.q], J.a[P1.q][P1.q], J.a[P2.q][P2.q]};
+  const double apq[3] = {J.a[P0.p][P0.q], J.a[P1.p][P1.q], J.a[P2.p][P2.q]};
+  Rotation g[3];
+  rotations3(app, aqq, apq, J.skip, small, g);
+  const Rotation &g0 = g[0], &g1 = g[1], &g2 = g[2];
+  J.rotate_diagonal(P0.p, P0.q, g0);
+  J.rotate_diagonal(P1.p, P1.q, g1);
+  J.rotate_diagonal(P2.p, P2.q, g2);
+  rotate_block<R, 0, 1>(J, g0, g1);
+  rotate_block<R, 0, 2>(J, g0, g2);
+  rotate_block<R, 1, 2>(J, g1, g2);
+  J.rotate_v(P0.p, P0.q, g0);
+  J.rotate_v(P1.p, P1.q, g1);
+  J.rotate_v(P2.p, P2.q, g2);
+}
 
 // One sweep: the 5 steps of the circle ordering.
 SWIVEL_ALWAYS_INLINE void sweep6(Jacobi<6>& J) {
@@ -209,37 +343,51 @@ SWIVEL_ALWAYS_INLINE void sweep6(Jacobi<6>& J) {
   J.end_sweep();
 }
 
-// Eigenvalues descending (insertion sort, stable), vectors signed.
+SWIVEL_TARGET_CLONES void iterate(Jacobi<6>& J) {
+  while (!J.done) sweep6(J);
+}
+
+// Eigenvalues descending (ties in index order), vectors signed: from the
+// values d[j] (times scale) and unit vectors v[j] (columns). The rank of
+// entry i counts the entries before it in the result: the larger ones and
+// the equal ones of lower index; no data-dependent branch.
 template <int N>
-SymmetricEigen<N> result(const Jacobi<N>& J) {
-  int order[N];
+SymmetricEigen<N> sorted(const double* d, const double (*v)[N], double scale, int sweeps) {
+  int rank[N];
+  unsigned seen = 0;
   for (int i = 0; i < N; ++i) {
-    int k = i;
-    while (k > 0 && J.a[order[k - 1]][order[k - 1]] < J.a[i][i]) {
-      order[k] = order[k - 1];
-      --k;
-    }
-    order[k] = i;
+    int n = 0;
+    for (int j = 0; j < N; ++j) n += j < i ? int(!(d[j] < d[i])) : int(d[j] > d[i]);
+    rank[i] = n;
+    seen |= 1u << n;
   }
+  if (seen != (1u << N) - 1)  // not a permutation (NaN among the values): index order
+    for (int i = 0; i < N; ++i) rank[i] = i;
   SymmetricEigen<N> e;
-  e.sweeps = J.sweeps;
-  for (int i = 0; i < N; ++i) {
-    const int j = order[i];
-    e.values[i] = J.scale * J.a[j][j];
+  e.sweeps = sweeps;
+  for (int j = 0; j < N; ++j) {
+    const int i = rank[j];
+    e.values[i] = scale * d[j];
     int big = 0;
-    for (int r = 1; r < N; ++r)
-      if (std::abs(J.v[j][r]) > std::abs(J.v[j][big])) big = r;
-    const double sign = J.v[j][big] < 0 ? -1.0 : 1.0;
-    for (int r = 0; r < N; ++r) e.vectors(r, i) = sign * J.v[j][r];
+    for (int r = 1; r < N; ++r) big = std::abs(v[j][r]) > std::abs(v[j][big]) ? r : big;
+    const double sign = v[j][big] < 0 ? -1.0 : 1.0;
+    for (int r = 0; r < N; ++r) e.vectors(r, i) = sign * v[j][r];
   }
   return e;
+}
+
+template <int N>
+SymmetricEigen<N> result(const Jacobi<N>& J) {
+  double d[N];
+  for (int i = 0; i < N; ++i) d[i] = J.a[i][i];
+  return sorted<N>(d, J.v, J.scale, J.sweeps);
 }
 
 }  // namespace
 
 SymmetricEigen<6> symmetric_eigen(const Eigen::Matrix<double, 6, 6>& A) {
   Jacobi<6> J(A);
-  while (!J.done) sweep6(J);
+  iterate(J);
   return result(J);
 }
 

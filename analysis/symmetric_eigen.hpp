@@ -8,8 +8,9 @@
 // needing a square root and a division that depend on the one before. The
 // QR bulge chase is one serial chain of such rotations; the parallel Jacobi
 // ordering rotates 3 disjoint index pairs per step, independent of each
-// other, so their chains overlap. The method, the small-angle shortcut and
-// the convergence test are explained in symmetric_eigen.cpp; timings in
+// other, so their chains overlap. The method, the small-angle shortcut, the
+// convergence test, the final first-order step (with its error bound) and
+// the per-CPU code paths are explained in symmetric_eigen.cpp; timings in
 // docs/performance.md ("Stiffness and manipulability (issue 3)").
 #pragma once
 
@@ -24,17 +25,19 @@ struct SymmetricEigen {
   // Column i: a unit eigenvector of values[i]; sign: its largest-magnitude
   // component (the first of equal ones) positive. Orthonormal to ~1e-15.
   Eigen::Matrix<double, N, N> vectors = Eigen::Matrix<double, N, N>::Identity();
-  // Jacobi sweeps done (each rotates every off-diagonal pair once).
+  // Full Jacobi sweeps done (each rotates every off-diagonal pair once);
+  // the final first-order step, when taken, is not counted.
   int sweeps = 0;
 };
 
 constexpr int kJacobiMaxSweeps = 30;
 
 // A is read as symmetric, ½(A + Aᵀ). Stops when the off-diagonal Frobenius
-// norm is ≤ 1e-15·‖A‖_F, or after kJacobiMaxSweeps. Then every eigenvalue
-// is within ~1e-15·‖A‖_F of exact and ‖V Λ Vᵀ − A‖_F ≲ 1e-14·‖A‖_F. The
-// zero matrix gives Λ = 0, V = I; a NaN or infinite entry gives NaN
-// eigenvalues and V = I.
+// norm is ≤ 1e-15·‖A‖_F, or one sweep earlier with a first-order step when
+// that step provably leaves errors as small (symmetric_eigen.cpp), or after
+// kJacobiMaxSweeps. Then every eigenvalue is within ~1e-15·‖A‖_F of exact
+// and ‖V Λ Vᵀ − A‖_F ≲ 1e-14·‖A‖_F. The zero matrix gives Λ = 0, V = I; a
+// NaN or infinite entry gives NaN eigenvalues and V = I.
 SymmetricEigen<6> symmetric_eigen(const Eigen::Matrix<double, 6, 6>& A);
 
 }  // namespace swivel

@@ -217,3 +217,27 @@ TEST(SymmetricEigen, ZeroDiagonalAndScaledMatrices) {
   }
 }
 
+
+TEST(SymmetricEigen, FinalFirstOrderStepOnlyWhereItsBoundHolds) {
+  // Near-diagonal D + E, gaps of order 1, off-diagonal ~1e-10: the bound
+  // of the final step (symmetric_eigen.cpp) holds before any sweep, so the
+  // solver takes it at once (0 sweeps) and the results still meet every
+  // tolerance above. With a tie in D the same E makes T large: no final
+  // step, the sweeps rotate the tied pair exactly.
+  std::mt19937_64 rng(66);
+  std::normal_distribution<double> g;
+  for (int n = 0; n < 200; ++n) {
+    Vec6 d;
+    d << 6, 5, 4, 3, 2, 1;
+    Mat6 E;
+    for (int i = 0; i < 36; ++i) E(i) = 1e-10 * g(rng);
+    const Mat6 A = Mat6(d.asDiagonal()) + 0.5 * (E + E.transpose());
+    EXPECT_EQ(check_against_eigen(A, "near-diagonal"), 0);
+    const SymmetricEigen<6> e = symmetric_eigen(A);
+    EXPECT_LE((A * e.vectors - e.vectors * e.values.asDiagonal()).norm(), 1e-15 * A.norm());
+    EXPECT_LE((e.vectors.transpose() * e.vectors - Mat6::Identity()).cwiseAbs().maxCoeff(), 1e-15);
+    d[3] = d[2];  // a tie: 4, 4
+    const Mat6 B = Mat6(d.asDiagonal()) + 0.5 * (E + E.transpose());
+    EXPECT_GE(check_against_eigen(B, "near-diagonal with a tie"), 1);
+  }
+}

@@ -479,7 +479,10 @@ void draw_panels(const GuiModel& m, GuiState& s, FrameData& f, const Layout& L, 
   ImGui::SetNextWindowPos(ImVec2(W - L.column_w, 0));
   ImGui::SetNextWindowSize(ImVec2(L.column_w, static_cast<float>(H)));
   ImGui::Begin("swivel explorer", nullptr, fixed);
-  ImGui::TextDisabled("%s  |  %.0f frames/s  |  psi update %.2f ms", m.visual.source.c_str(), f.fps, f.update_ms);
+  if (f.fps > 0)
+    ImGui::TextDisabled("%s  |  %.0f frames/s  |  psi update %.2f ms", m.visual.source.c_str(), f.fps, f.update_ms);
+  else
+    ImGui::TextDisabled("%s  |  psi update %.2f ms", m.visual.source.c_str(), f.update_ms);
   if (!f.status.empty()) ImGui::TextWrapped("%s", f.status.c_str());  // the last export / report / F12, always in sight
   pose_panel(m, s);
   metric_panel(s, f);

@@ -14,7 +14,7 @@ namespace swivel::gui {
 struct FrameData {
   const PoseAnalysis* pose = nullptr;
   const PsiAnalysis* psi = nullptr;   // null when the pose is out of reach
-  double fps = 0;
+  double fps = 0;                     // 0: not shown (--screenshot runs)
   double update_ms = 0;               // last ψ update: IK, arcs, ellipsoids, scene
   std::string gl_description;
   float lod_error_m = 0;               // the link meshes' simplification bound in the 3D view (0: full meshes)

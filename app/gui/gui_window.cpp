@@ -241,7 +241,7 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
     const double dt = std::chrono::duration<double>(now - t_prev).count();
     t_prev = now;
     if (dt > 0) fps_smooth = fps_smooth == 0 ? 1 / dt : 0.9 * fps_smooth + 0.1 / dt;
-    fd.fps = fps_smooth;
+    fd.fps = opt.screenshot.empty() ? fps_smooth : 0;  // --screenshot frames run unthrottled, mostly cached: no rate to show
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window, &fw, &fh);
     const int vw = layout.view_w(fw), vh = layout.view_h(fh);
