@@ -9,6 +9,7 @@
 
 #include "analysis/indices.hpp"
 #include "analysis/metric.hpp"
+#include "reports/scale.hpp"
 
 namespace swivel::gui {
 namespace {
@@ -81,16 +82,23 @@ void draw_chart(const Chart& c, ImVec2 size) {
   }
   if (!(hi >= lo)) lo = 0, hi = 1;
   if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5, hi += 0.5;
-  const double pad = 0.05 * (hi - lo);
-  lo -= pad, hi += pad;
+  // The report's axis rule (reports/scale.hpp): a little air, ticks on
+  // round numbers at least 26 px apart.
+  const charts::Scale sy = charts::make_scale(charts::Axis{}, lo, hi, b.y - a.y, 26);
+  lo = sy.lo, hi = sy.hi;
   auto Y = [&](double v) { return b.y - static_cast<float>((v - lo) / (hi - lo)) * (b.y - a.y); };
   const ImU32 grid = IM_COL32(200, 202, 208, 255), text = ImGui::GetColorU32(ImGuiCol_Text);
   char buf[64];
-  for (int i = 0; i <= 4; ++i) {  // y ticks
-    const double v = lo + (hi - lo) * i / 4;
+  double biggest = 0;
+  for (double v : sy.ticks) biggest = std::max(biggest, std::abs(v));
+  const bool compact = biggest >= 1e5 || sy.decimals > 4;  // 2.5e+06, 1.5e-05: %g prints round ticks exactly
+  for (double v : sy.ticks) {  // y ticks
     const float y = Y(v);
     dl->AddLine(ImVec2(a.x, y), ImVec2(b.x, y), grid);
-    std::snprintf(buf, sizeof buf, std::abs(v) >= 1e4 ? "%.2e" : "%.3g", v);
+    if (compact)
+      std::snprintf(buf, sizeof buf, "%.3g", v);
+    else
+      std::snprintf(buf, sizeof buf, "%.*f", sy.decimals, v);
     dl->AddText(ImVec2(p0.x + 2, y - 7), text, buf);
   }
   const int xt = 4;
