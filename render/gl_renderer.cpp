@@ -466,19 +466,26 @@ struct GlSceneRenderer::Impl {
       if (p) gl.DeleteProgram(p);
   }
 
-  const GpuMesh& upload(const MeshPtr& mesh) {
-    auto it = meshes.find(mesh.get());
-    if (it != meshes.end() && it->second.owner.lock() == mesh) {
+  // The GPU copy of `mesh` under `key` in `cache`, made by make() when
+  // missing or when the key's address now belongs to another mesh.
+  template <class Cache, class Key, class Make>
+  const GpuMesh& cached(Cache& cache, const Key& key, const MeshPtr& mesh, Make make) {
+    auto it = cache.find(key);
+    if (it != cache.end() && it->second.owner.lock() == mesh) {
       it->second.used = generation;
       return it->second;
     }
-    if (it != meshes.end()) {
+    if (it != cache.end()) {
       release_mesh(it->second);
-      meshes.erase(it);
+      cache.erase(it);
     }
-    GpuMesh g = make_gpu(*mesh);
+    GpuMesh g = make();
     g.owner = mesh;
-    return meshes.emplace(mesh.get(), g).first->second;
+    return cache.emplace(key, g).first->second;
+  }
+
+  const GpuMesh& upload(const MeshPtr& mesh) {
+    return cached(meshes, mesh.get(), mesh, [&] { return make_gpu(*mesh); });
   }
 
   // The simplification of `mesh` within error_m (meshes/mesh_simplify.hpp),
@@ -495,20 +502,11 @@ struct GlSceneRenderer::Impl {
   size_t triangles_drawn = 0;
 
   const GpuMesh& upload_lod(const MeshPtr& mesh, float error_m) {
-    const LodKey key{mesh.get(), error_m};
-    auto it = lods.find(key);
-    if (it != lods.end() && it->second.owner.lock() == mesh) {
-      it->second.used = generation;
-      return it->second;
-    }
-    if (it != lods.end()) {
-      release_mesh(it->second);
-      lods.erase(it);
-    }
-    GpuMesh g = make_gpu(simplify_mesh(*mesh, error_m).mesh);
-    g.owner = mesh;
-    g.view_cull = mesh->outward;
-    return lods.emplace(key, g).first->second;
+    return cached(lods, LodKey{mesh.get(), error_m}, mesh, [&] {
+      GpuMesh g = make_gpu(simplify_mesh(*mesh, error_m).mesh);
+      g.view_cull = mesh->outward;
+      return g;
+    });
   }
 
   GpuMesh make_gpu(const TriangleMesh& m) {

@@ -58,13 +58,19 @@ double distance_to(const IntervalSet& s, double psi) {
   return d;
 }
 
-std::string study_error(const std::string& text) {
+// The InputError message f() throws, "" when it throws none.
+template <class F>
+std::string input_error_of(F f) {
   try {
-    parse_study(text, "s.yaml");
+    f();
   } catch (const InputError& e) {
     return e.what();
   }
   return "";
+}
+
+std::string study_error(const std::string& text) {
+  return input_error_of([&] { parse_study(text, "s.yaml"); });
 }
 
 const char* kStudy = R"(name: edge
@@ -284,12 +290,7 @@ TEST(EdgeStudy, ThreePointPathPlansFinite) {
 namespace {
 
 std::string robot_error(const std::string& text) {
-  try {
-    parse_robot(text, "r.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return input_error_of([&] { parse_robot(text, "r.yaml"); });
 }
 
 void expect_cli_error(const std::string& args, const std::string& expected_start) {
