@@ -9,6 +9,8 @@ add_library(swivel_analysis
   stiffness.cpp
   manipulability.cpp
   symmetric_eigen.cpp
+  symmetric_eigen_avx512.cpp
+  symmetric_eigen_3x3.cpp
   indices.cpp
   arcs.cpp
   sweep.cpp

@@ -74,6 +74,11 @@ Mat3 orientation_jacobian(const Jacobian& J);
 
 ManipEllipsoid<6> manipulability_ellipsoid(const Jacobian& J);
 ManipEllipsoid<3> manipulability_ellipsoid(const PositionJacobian& Jp);
+// Any 3×3 J. When column 1 is orthogonal to columns 0 and 2 (to 4ε·‖J‖_F²)
+// — always so for J_o = [z4 z5 z6] of the KUKA wrist, whose consecutive
+// axes are orthogonal — the ellipsoid is read off in closed form (σ from J
+// itself, see manipulability.cpp); otherwise from the eigen-decomposition
+// of J Jᵀ. Same conventions and accuracy either way.
 ManipEllipsoid<3> manipulability_ellipsoid(const Mat3& Jo);
 
 Manipulability manipulability(const Jacobian& J, double d_wf_m, const Vec3& wrist);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/symmetric_eigen_avx512.hpp"
+
 // The method (Golub & Van Loan, "Matrix Computations", 4th ed., §8.5).
 //
 // One Jacobi rotation in the plane (p, q), J = [[c, s], [−s, c]] on rows and
@@ -90,7 +92,11 @@
 // target attribute) stays that of the rest of the build. Define
 // SWIVEL_NO_TARGET_CLONES to build the baseline only. The two give results
 // equal to rounding, not bit for bit (FMA rounds once); a given machine
-// always takes the same one.
+// always takes the same one. Where the CPU has AVX-512, a third path does
+// the sweeps instead: the whole matrix in vector registers, each lane
+// computing its pair's rotation, with approximate (Cayley-form) rotations
+// that need one division (analysis/symmetric_eigen_avx512.cpp, ~18 % faster
+// per problem here), with the same convergence test and final step.
 
 namespace swivel {
 namespace {
@@ -170,6 +176,8 @@ struct Jacobi {
         fro2 += (i == j ? 1.0 : 2.0) * a[i][j] * a[i][j];
       }
     }
+    for (int i = 0; i < N; ++i)  // the lower triangle, for the AVX-512 kernel (rows = columns)
+      for (int j = i + 1; j < N; ++j) a[j][i] = a[i][j];
     if (!std::isfinite(fro2)) {  // a NaN or ±∞ entry: no decomposition
       for (int i = 0; i < N; ++i) a[i][i] = std::numeric_limits<double>::quiet_NaN();
       done = true;
@@ -343,8 +351,31 @@ SWIVEL_ALWAYS_INLINE void sweep6(Jacobi<6>& J) {
   J.end_sweep();
 }
 
-SWIVEL_TARGET_CLONES void iterate(Jacobi<6>& J) {
+SWIVEL_TARGET_CLONES void iterate_portable(Jacobi<6>& J) {
   while (!J.done) sweep6(J);
+}
+
+// Where the CPU has AVX-512, its kernel (symmetric_eigen_avx512.cpp) does
+// the sweeps, the convergence test and the final step (the same limits and
+// bound as here, in vector form). The kernel keeps both triangles of a; the
+// portable sweeps write only the upper one, so the two never alternate.
+void iterate(Jacobi<6>& J, EigenKernel kernel) {
+  if (J.done) return;
+  if (kernel == EigenKernel::fastest && detail::jacobi6_avx512_available()) {
+    detail::JacobiLimits limits;
+    limits.skip = J.skip;
+    limits.stop2 = J.stop2;
+    limits.final2 = J.final2;
+    limits.final_theta = kFinalTheta;
+    limits.final_bound = kStop * J.fro;
+    limits.fro = J.fro;
+    limits.max_sweeps = kJacobiMaxSweeps - J.sweeps;
+    const detail::JacobiRun run = detail::jacobi6_avx512_sweeps(J.a, J.v, limits);
+    J.sweeps += run.sweeps;
+    J.done = true;  // converged, the final step taken, or kJacobiMaxSweeps done
+    return;
+  }
+  iterate_portable(J);
 }
 
 // Eigenvalues descending (ties in index order), vectors signed: from the
@@ -385,9 +416,9 @@ SymmetricEigen<N> result(const Jacobi<N>& J) {
 
 }  // namespace
 
-SymmetricEigen<6> symmetric_eigen(const Eigen::Matrix<double, 6, 6>& A) {
+SymmetricEigen<6> symmetric_eigen(const Eigen::Matrix<double, 6, 6>& A, EigenKernel kernel) {
   Jacobi<6> J(A);
-  iterate(J);
+  iterate(J, kernel);
   return result(J);
 }
 

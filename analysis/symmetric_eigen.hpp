@@ -10,7 +10,8 @@
 // ordering rotates 3 disjoint index pairs per step, independent of each
 // other, so their chains overlap. The method, the small-angle shortcut, the
 // convergence test, the final first-order step (with its error bound) and
-// the per-CPU code paths are explained in symmetric_eigen.cpp; timings in
+// the per-CPU code paths are explained in symmetric_eigen.cpp (the AVX-512
+// kernel in symmetric_eigen_avx512.cpp); timings in
 // docs/performance.md ("Stiffness and manipulability (issue 3)").
 #pragma once
 
@@ -38,6 +39,10 @@ constexpr int kJacobiMaxSweeps = 30;
 // kJacobiMaxSweeps. Then every eigenvalue is within ~1e-15·‖A‖_F of exact
 // and ‖V Λ Vᵀ − A‖_F ≲ 1e-14·‖A‖_F. The zero matrix gives Λ = 0, V = I; a
 // NaN or infinite entry gives NaN eigenvalues and V = I.
-SymmetricEigen<6> symmetric_eigen(const Eigen::Matrix<double, 6, 6>& A);
+// fastest: the AVX-512 kernel (symmetric_eigen_avx512.hpp) where the CPU
+// has it, else the portable iteration; portable: the latter always (tests).
+// The two agree to rounding, not bit for bit.
+enum class EigenKernel { fastest, portable };
+SymmetricEigen<6> symmetric_eigen(const Eigen::Matrix<double, 6, 6>& A, EigenKernel kernel = EigenKernel::fastest);
 
 }  // namespace swivel

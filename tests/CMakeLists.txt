@@ -17,7 +17,9 @@ add_executable(swivel_tests
   test_cli.cpp
   test_stiffness.cpp
   test_manipulability.cpp
+  test_manipulability_closed_form.cpp
   test_symmetric_eigen.cpp
+  test_symmetric_eigen_3x3.cpp
   test_indices.cpp
   test_cli_analysis.cpp
   test_meshes.cpp

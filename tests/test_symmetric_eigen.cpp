@@ -1,5 +1,7 @@
 // The 6×6 Jacobi eigensolver (analysis/symmetric_eigen.hpp) against Eigen's
-// SelfAdjointEigenSolver (Householder + implicit QR).
+// SelfAdjointEigenSolver (Householder + implicit QR): every check runs both
+// kernels, the portable iteration and, where the CPU has AVX-512, the
+// vector kernel with approximate rotations (symmetric_eigen_avx512.cpp).
 //
 // Tolerances, for ‖·‖ the Frobenius norm and λ_max the largest eigenvalue:
 //  - eigenvalues: |λ_i − λ_i(Eigen)| ≤ 1e-12·λ_max (both are backward
@@ -18,6 +20,7 @@
 #include "analysis/kinematics.hpp"
 #include "analysis/robot_file.hpp"
 #include "analysis/symmetric_eigen.hpp"
+#include "analysis/symmetric_eigen_avx512.hpp"
 #include "tests/test_support.hpp"
 
 using namespace swivel;
@@ -29,11 +32,12 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 // The checks above for one matrix; returns the number of sweeps.
 template <int N>
-int check_against_eigen(const Eigen::Matrix<double, N, N>& A, const char* what) {
+int check_against_eigen(const Eigen::Matrix<double, N, N>& A, const char* what, EigenKernel kernel) {
   using Mat = Eigen::Matrix<double, N, N>;
   using Vec = Eigen::Matrix<double, N, 1>;
   SCOPED_TRACE(what);
-  const SymmetricEigen<N> e = symmetric_eigen(A);
+  SCOPED_TRACE(kernel == EigenKernel::portable ? "portable kernel" : "fastest kernel");
+  const SymmetricEigen<N> e = symmetric_eigen(A, kernel);
   const Mat S = 0.5 * (A + A.transpose());
   const Eigen::SelfAdjointEigenSolver<Mat> ref(S);
   const Vec lambda_ref = ref.eigenvalues().reverse();  // descending
@@ -64,7 +68,11 @@ int check_against_eigen(const Eigen::Matrix<double, N, N>& A, const char* what) 
   return e.sweeps;
 }
 
-int check_against_eigen(const Mat6& A, const char* what) { return check_against_eigen<6>(A, what); }
+// Both kernels; the sweeps of the one symmetric_eigen() takes by default.
+int check_against_eigen(const Mat6& A, const char* what) {
+  check_against_eigen<6>(A, what, EigenKernel::portable);
+  return check_against_eigen<6>(A, what, EigenKernel::fastest);
+}
 
 Mat6 random_orthogonal(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
@@ -240,4 +248,27 @@ TEST(SymmetricEigen, FinalFirstOrderStepOnlyWhereItsBoundHolds) {
     const Mat6 B = Mat6(d.asDiagonal()) + 0.5 * (E + E.transpose());
     EXPECT_GE(check_against_eigen(B, "near-diagonal with a tie"), 1);
   }
+}
+
+TEST(SymmetricEigen, TheAvx512KernelAgreesWithThePortableIteration) {
+  // Where the CPU has AVX-512 the default takes the vector kernel; its
+  // values agree with the portable iteration's to rounding (both within
+  // ~1e-15·‖A‖ of exact), its vectors too where the gaps are wide, and it
+  // needs about as many sweeps (approximate rotations: 4.42 against 4.38 on
+  // average for the iiwa 7, symmetric_eigen_avx512.cpp).
+  if (!detail::jacobi6_avx512_available()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable kernel runs";
+  const Robot r = load_robot("iiwa7");
+  std::mt19937_64 rng(67);
+  double sweeps_fast = 0, sweeps_portable = 0;
+  const int n_q = 2000;
+  for (int n = 0; n < n_q; ++n) {
+    const Jacobian J = jacobian(r, test::random_q_within(r, rng));
+    const Mat6 A = J * J.transpose();
+    const SymmetricEigen<6> f = symmetric_eigen(A, EigenKernel::fastest);
+    const SymmetricEigen<6> p = symmetric_eigen(A, EigenKernel::portable);
+    sweeps_fast += f.sweeps;
+    sweeps_portable += p.sweeps;
+    EXPECT_LE((f.values - p.values).cwiseAbs().maxCoeff(), 1e-14 * A.norm()) << "n " << n;
+  }
+  EXPECT_LE(sweeps_fast / n_q, sweeps_portable / n_q + 0.2);
 }
