@@ -241,7 +241,7 @@ ManipulabilityFigures manipulability_figures(const Robot& robot, const Joints& q
   const ManipEllipsoid<3> pos = ellipsoid_of(position_gram(J, robot.d_wf_m));
   out.position_sigma_max = pos.sigma[0];
   const Vec3 d = p_m - out.wrist;
-  if (!(d.norm() > 0)) throw std::invalid_argument("the next point P_M coincides with the wrist centre");
+  if (!(d.squaredNorm() > 0)) throw std::invalid_argument("the next point P_M coincides with the wrist centre");
   out.M = ellipsoid_radius(pos, d);
   return out;
 }
@@ -249,22 +249,25 @@ ManipulabilityFigures manipulability_figures(const Robot& robot, const Joints& q
 double ellipsoid_radius(const ManipEllipsoid<3>& e, const Vec3& d) {
   const double n = d.norm();
   if (!(std::isfinite(n) && n > 0)) throw std::invalid_argument("direction must be a finite non-zero vector");
-  const Vec3 dh = d / n;
-  // d̂ᵀ (J Jᵀ)⁻¹ d̂ in the eigenbasis: Σ (u_i·d̂)² / σ_i².
+  // d̂ᵀ (J Jᵀ)⁻¹ d̂ in the eigenbasis is Σ (u_i·d̂)²/σ_i², so r = ‖d‖/√s with
+  // s = Σ (u_i·d/σ_i)²: d is not normalized first and the 1/σ_i do not
+  // wait for it (one division after the sum instead of a chain of them).
   double s = 0;
   for (int i = 0; i < 3; ++i) {
-    const double c = e.axes.col(i).dot(dh);
-    if (e.sigma[i] > 0)
-      s += c * c / (e.sigma[i] * e.sigma[i]);
-    else if (std::abs(c) > 1e-12)
+    const double c = e.axes.col(i).dot(d);
+    if (e.sigma[i] > 0) {
+      const double x = c * (1.0 / e.sigma[i]);
+      s += x * x;
+    } else if (std::abs(c) > 1e-12 * n) {
       return 0.0;  // d̂ leaves the flat ellipsoid at once
+    }
   }
-  return s > 0 ? 1.0 / std::sqrt(s) : 0.0;
+  return s > 0 ? n / std::sqrt(s) : 0.0;
 }
 
 double capacity_toward(const Manipulability& m, const Vec3& p_m) {
   const Vec3 d = p_m - m.wrist;
-  if (!(d.norm() > 0)) throw std::invalid_argument("the next point P_M coincides with the wrist centre");
+  if (!(d.squaredNorm() > 0)) throw std::invalid_argument("the next point P_M coincides with the wrist centre");
   return ellipsoid_radius(m.position, d);
 }
 

@@ -93,10 +93,11 @@
 // SWIVEL_NO_TARGET_CLONES to build the baseline only. The two give results
 // equal to rounding, not bit for bit (FMA rounds once); a given machine
 // always takes the same one. Where the CPU has AVX-512, a third path does
-// the sweeps instead: the whole matrix in vector registers, each lane
-// computing its pair's rotation, with approximate (Cayley-form) rotations
-// that need one division (analysis/symmetric_eigen_avx512.cpp, ~18 % faster
-// per problem here), with the same convergence test and final step.
+// the whole decomposition instead (analysis/symmetric_eigen_avx512.cpp,
+// ~25 % faster per problem here): the matrix in vector registers, each lane
+// computing its pair's rotation, approximate (Cayley-form) rotations that
+// need one division, and this file's set-up, convergence test, final step
+// and sorting rules (the constants below, passed as detail::JacobiRules).
 
 namespace swivel {
 namespace {
@@ -123,6 +124,8 @@ constexpr double kSkip = 1e-20;        // × ‖A‖_F: pairs not rotated
 constexpr double kStop = 1e-15;        // × ‖A‖_F: off-diagonal norm at stop
 constexpr double kTryFinal = 1e-7;     // × ‖A‖_F: off-diagonal norm from which the final step is tried
 constexpr double kFinalTheta = 1e-8;   // ‖T‖_F of the final step at most
+constexpr double kScaleLow = 1e-100;   // max |a_ij| outside [kScaleLow, kScaleHigh]:
+constexpr double kScaleHigh = 1e100;   // A scaled by a power of two first
 constexpr double kSmallAngle = 1e-2;   // |2a_pq/d| below: series for t, s, c
 
 SWIVEL_ALWAYS_INLINE Rotation rotation_full(double app, double aqq, double apq) {
@@ -166,7 +169,7 @@ struct Jacobi {
         a[i][j] = 0.5 * (A0(i, j) + A0(j, i));
         m = std::max(m, std::abs(a[i][j]));
       }
-    if (std::isfinite(m) && m > 0 && (m < 1e-100 || m > 1e100)) scale = std::ldexp(1.0, std::ilogb(m));
+    if (std::isfinite(m) && m > 0 && (m < kScaleLow || m > kScaleHigh)) scale = std::ldexp(1.0, std::ilogb(m));
     const double inv = 1.0 / scale;
     double fro2 = 0;
     for (int i = 0; i < N; ++i) {
@@ -176,8 +179,6 @@ struct Jacobi {
         fro2 += (i == j ? 1.0 : 2.0) * a[i][j] * a[i][j];
       }
     }
-    for (int i = 0; i < N; ++i)  // the lower triangle, for the AVX-512 kernel (rows = columns)
-      for (int j = i + 1; j < N; ++j) a[j][i] = a[i][j];
     if (!std::isfinite(fro2)) {  // a NaN or ±∞ entry: no decomposition
       for (int i = 0; i < N; ++i) a[i][i] = std::numeric_limits<double>::quiet_NaN();
       done = true;
@@ -351,31 +352,8 @@ SWIVEL_ALWAYS_INLINE void sweep6(Jacobi<6>& J) {
   J.end_sweep();
 }
 
-SWIVEL_TARGET_CLONES void iterate_portable(Jacobi<6>& J) {
+SWIVEL_TARGET_CLONES void iterate(Jacobi<6>& J) {
   while (!J.done) sweep6(J);
-}
-
-// Where the CPU has AVX-512, its kernel (symmetric_eigen_avx512.cpp) does
-// the sweeps, the convergence test and the final step (the same limits and
-// bound as here, in vector form). The kernel keeps both triangles of a; the
-// portable sweeps write only the upper one, so the two never alternate.
-void iterate(Jacobi<6>& J, EigenKernel kernel) {
-  if (J.done) return;
-  if (kernel == EigenKernel::fastest && detail::jacobi6_avx512_available()) {
-    detail::JacobiLimits limits;
-    limits.skip = J.skip;
-    limits.stop2 = J.stop2;
-    limits.final2 = J.final2;
-    limits.final_theta = kFinalTheta;
-    limits.final_bound = kStop * J.fro;
-    limits.fro = J.fro;
-    limits.max_sweeps = kJacobiMaxSweeps - J.sweeps;
-    const detail::JacobiRun run = detail::jacobi6_avx512_sweeps(J.a, J.v, limits);
-    J.sweeps += run.sweeps;
-    J.done = true;  // converged, the final step taken, or kJacobiMaxSweeps done
-    return;
-  }
-  iterate_portable(J);
 }
 
 // Eigenvalues descending (ties in index order), vectors signed: from the
@@ -399,9 +377,16 @@ SymmetricEigen<N> sorted(const double* d, const double (*v)[N], double scale, in
   for (int j = 0; j < N; ++j) {
     const int i = rank[j];
     e.values[i] = scale * d[j];
-    int big = 0;
-    for (int r = 1; r < N; ++r) big = std::abs(v[j][r]) > std::abs(v[j][big]) ? r : big;
-    const double sign = v[j][big] < 0 ? -1.0 : 1.0;
+    // The largest-magnitude component (the first of equal ones) by value,
+    // with selects: which one leads is random from one problem to the next.
+    double lead = v[j][0], lead_abs = std::abs(lead);
+    for (int r = 1; r < N; ++r) {
+      const double x = v[j][r], ax = std::abs(x);
+      const bool larger = ax > lead_abs;
+      lead = larger ? x : lead;
+      lead_abs = larger ? ax : lead_abs;
+    }
+    const double sign = std::copysign(1.0, lead);
     for (int r = 0; r < N; ++r) e.vectors(r, i) = sign * v[j][r];
   }
   return e;
@@ -417,8 +402,15 @@ SymmetricEigen<N> result(const Jacobi<N>& J) {
 }  // namespace
 
 SymmetricEigen<6> symmetric_eigen(const Eigen::Matrix<double, 6, 6>& A, EigenKernel kernel) {
+  if (kernel == EigenKernel::fastest && detail::jacobi6_avx512_available()) {
+    // The whole decomposition in vector form, with this file's rules.
+    constexpr detail::JacobiRules kRules{kSkip, kStop, kTryFinal, kFinalTheta, kScaleLow, kScaleHigh, kJacobiMaxSweeps};
+    SymmetricEigen<6> e;
+    e.sweeps = detail::jacobi6_avx512_decompose(A.data(), kRules, e.values.data(), e.vectors.data());
+    return e;
+  }
   Jacobi<6> J(A);
-  iterate(J, kernel);
+  iterate(J);
   return result(J);
 }
 

@@ -103,19 +103,6 @@ SymmetricEigen3x3 solve(double a10, double a20, double a21, double m, double b0,
 
 }  // namespace
 
-Rotation2x2 larger_eigenvector_2x2(double p, double q, double r) {
-  Rotation2x2 g;
-  const double delta = 0.5 * (p - q);
-  g.h = std::sqrt(delta * delta + r * r);
-  if (g.h > 0) {
-    const double tx = delta >= 0 ? delta + g.h : r, ty = delta >= 0 ? r : g.h - delta;
-    const double inv = 1.0 / std::sqrt(tx * tx + ty * ty);
-    g.c = tx * inv;
-    g.s = ty * inv;
-  }
-  return g;
-}
-
 SymmetricEigen3x3 symmetric_eigen_3x3(const Mat3& A) {
   const double a00 = A(0, 0), a11 = A(1, 1), a22 = A(2, 2), a10 = A(1, 0), a20 = A(2, 0), a21 = A(2, 1);
   // The shift m = tr(A)/3 and B = A − m·I are rounded: tr(B) is ~ε·|m|,

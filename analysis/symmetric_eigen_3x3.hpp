@@ -16,6 +16,8 @@
 // are. The derivation is in symmetric_eigen_3x3.cpp.
 #pragma once
 
+#include <cmath>
+
 #include "analysis/types.hpp"
 
 namespace swivel {
@@ -36,7 +38,18 @@ struct SymmetricEigen3x3 {
 struct Rotation2x2 {
   double c = 1, s = 0, h = 0;
 };
-Rotation2x2 larger_eigenvector_2x2(double p, double q, double r);
+inline Rotation2x2 larger_eigenvector_2x2(double p, double q, double r) {
+  Rotation2x2 g;
+  const double delta = 0.5 * (p - q);
+  g.h = std::sqrt(delta * delta + r * r);
+  if (g.h > 0) {
+    const double tx = delta >= 0 ? delta + g.h : r, ty = delta >= 0 ? r : g.h - delta;
+    const double inv = 1.0 / std::sqrt(tx * tx + ty * ty);
+    g.c = tx * inv;
+    g.s = ty * inv;
+  }
+  return g;
+}
 
 // Reads A's lower triangle only (A(1,0), A(2,0), A(2,1)), as Eigen's
 // solvers do. A NaN or infinite entry gives NaN eigenvalues.

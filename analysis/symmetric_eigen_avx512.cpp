@@ -1,8 +1,11 @@
 #include "analysis/symmetric_eigen_avx512.hpp"
 
 // The AVX-512 kernel of the 6×6 cyclic Jacobi method (Golub & Van Loan,
-// "Matrix Computations", 4th ed., §8.5; the scalar solver, its ordering,
-// threshold and stopping rules are in symmetric_eigen.cpp).
+// "Matrix Computations", 4th ed., §8.5): the whole of symmetric_eigen() on
+// that path — set-up (symmetrize, scale, norms), sweeps, the final
+// first-order step and the sorted, signed output — with the rules of the
+// portable solver in symmetric_eigen.cpp (its ordering, threshold,
+// stopping test, final step and sorting are explained there).
 //
 // Layout. Column j of A (= row j, A symmetric) and column j of V are one
 // 512-bit register each, lanes 0…5 (6, 7 stay 0): twelve registers, no
@@ -63,14 +66,16 @@
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(SWIVEL_NO_TARGET_CLONES)
 #define SWIVEL_HAVE_AVX512_KERNEL 1
-// GCC 12 warns "may be used uninitialized" inside its own AVX-512
+// GCC 12 warns "(may be) used uninitialized" inside its own AVX-512
 // intrinsics (their _mm512_undefined_pd() operands, GCC bug 105593).
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #endif
 #include <immintrin.h>
 
 #include <cmath>
+#include <limits>
 #endif
 
 namespace swivel::detail {
@@ -204,7 +209,12 @@ SWIVEL_AVX512_INLINE void jacobi_round(__m512d (&A)[6], __m512d (&V)[6], __m512d
 // off-diagonal part), and if θ ≤ final_theta and ‖E_s‖_F + 2ωθ + 2θ²‖A‖_F
 // ≤ final_bound, V ← V(I + T). Column j of T in a register: lanes i of
 // A_j/(a_jj − a_ii). Returns whether it was taken.
-SWIVEL_AVX512_INLINE bool final_step(const __m512d (&A)[6], __m512d (&V)[6], double off2, const JacobiLimits& lim) {
+// The rules scaled to one matrix.
+struct Limits {
+  double skip = 0, stop2 = 0, final2 = 0, final_theta = 0, final_bound = 0, fro = 0;
+};
+
+SWIVEL_AVX512_INLINE bool final_step(const __m512d (&A)[6], __m512d (&V)[6], double off2, const Limits& lim) {
   const __m512d sign = _mm512_set1_pd(-0.0), skip = _mm512_set1_pd(lim.skip);
   const __m512d Dg = pick<0, 1, 2, 3, 4, 5>(A);
   alignas(64) double t[6][8];
@@ -230,42 +240,107 @@ SWIVEL_AVX512_INLINE bool final_step(const __m512d (&A)[6], __m512d (&V)[6], dou
   return true;
 }
 
+// off(A)² = Σ_{i<j} a_ij² = ½ Σ_{i≠j} a_ij², summed from the off-diagonal
+// entries themselves (not as ‖A‖² − Σ a_ii², which cancels).
+SWIVEL_AVX512_INLINE double off_diagonal2(const __m512d (&A)[6]) {
+  __m512d off = _mm512_setzero_pd();
+  for (int j = 0; j < 6; ++j) off = _mm512_mask3_fmadd_pd(A[j], A[j], off, static_cast<__mmask8>(0x3F & ~lane(j)));
+  return 0.5 * _mm512_reduce_add_pd(off);
+}
+
 }  // namespace
 
-__attribute__((SWIVEL_AVX512_TARGET)) JacobiRun jacobi6_avx512_sweeps(double (&a)[6][6], double (&v)[6][6],
-                                                                     const JacobiLimits& limits) {
+// The set-up and the sorting follow symmetric_eigen.cpp's Jacobi
+// constructor and sorted() rule for rule; see there.
+__attribute__((SWIVEL_AVX512_TARGET)) int jacobi6_avx512_decompose(const double* A0, const JacobiRules& rules,
+                                                                   double* values, double* vectors) {
+  // ½(A + Aᵀ): columns by masked loads, rows by gathers (stride 6).
+  const __m512i row = _mm512_set_epi64(0, 0, 30, 24, 18, 12, 6, 0);
+  const __m512d sign = _mm512_set1_pd(-0.0), half = _mm512_set1_pd(0.5);
   __m512d A[6], V[6];
+  __m512d big = _mm512_setzero_pd();
   for (int j = 0; j < 6; ++j) {
-    A[j] = _mm512_maskz_loadu_pd(0x3F, a[j]);
-    V[j] = _mm512_maskz_loadu_pd(0x3F, v[j]);
+    const __m512d col = _mm512_maskz_loadu_pd(0x3F, A0 + 6 * j);
+    const __m512d rw = _mm512_mask_i64gather_pd(_mm512_setzero_pd(), 0x3F, row, A0 + j, 8);
+    A[j] = _mm512_mul_pd(half, _mm512_add_pd(col, rw));
+    big = _mm512_max_pd(big, _mm512_andnot_pd(sign, A[j]));  // a NaN lane: max keeps the other operand
+    V[j] = _mm512_maskz_mov_pd(lane(j), _mm512_set1_pd(1.0));
   }
-  const __m512d skip = _mm512_set1_pd(limits.skip);
-  JacobiRun run;
-  while (!run.done && run.sweeps < limits.max_sweeps) {
+  const double m = _mm512_reduce_max_pd(big);
+  double scale = 1;
+  if (std::isfinite(m) && m > 0 && (m < rules.scale_low || m > rules.scale_high)) {
+    scale = std::ldexp(1.0, std::ilogb(m));
+    const __m512d inv = _mm512_set1_pd(1.0 / scale);
+    for (int j = 0; j < 6; ++j) A[j] = _mm512_mul_pd(A[j], inv);
+  }
+  __m512d sq = _mm512_setzero_pd();
+  for (int j = 0; j < 6; ++j) sq = _mm512_fmadd_pd(A[j], A[j], sq);
+  const double fro2 = _mm512_reduce_add_pd(sq);
+  if (!std::isfinite(fro2)) {  // a NaN or ±∞ entry (which max() may have passed over): no decomposition
+    for (int i = 0; i < 6; ++i) {
+      values[i] = std::numeric_limits<double>::quiet_NaN();
+      for (int r = 0; r < 6; ++r) vectors[6 * i + r] = i == r ? 1.0 : 0.0;
+    }
+    return 0;
+  }
+  Limits lim;
+  lim.fro = std::sqrt(fro2);
+  lim.skip = rules.skip * lim.fro;
+  lim.stop2 = 0.5 * rules.stop * rules.stop * fro2;
+  lim.final2 = 0.5 * rules.try_final * rules.try_final * fro2;
+  lim.final_theta = rules.final_theta;
+  lim.final_bound = rules.stop * lim.fro;
+
+  const __m512d skip = _mm512_set1_pd(lim.skip);
+  int sweeps = 0;
+  double off2 = off_diagonal2(A);
+  bool done = !(off2 > lim.stop2) || (off2 <= lim.final2 && final_step(A, V, off2, lim));
+  while (!done && sweeps < rules.max_sweeps) {
     jacobi_round<0>(A, V, skip);
     jacobi_round<1>(A, V, skip);
     jacobi_round<2>(A, V, skip);
     jacobi_round<3>(A, V, skip);
     jacobi_round<4>(A, V, skip);
-    ++run.sweeps;
-    // off² = Σ_{i<j} a_ij² = ½ Σ_{i≠j} a_ij², summed from the off-diagonal
-    // entries themselves (not as ‖A‖² − Σ a_ii², which cancels).
-    __m512d off = _mm512_setzero_pd();
-    for (int j = 0; j < 6; ++j) off = _mm512_mask3_fmadd_pd(A[j], A[j], off, static_cast<__mmask8>(0x3F & ~lane(j)));
-    const double off2 = 0.5 * _mm512_reduce_add_pd(off);
-    run.done = !(off2 > limits.stop2) || (off2 <= limits.final2 && final_step(A, V, off2, limits));
+    ++sweeps;
+    off2 = off_diagonal2(A);
+    done = !(off2 > lim.stop2) || (off2 <= lim.final2 && final_step(A, V, off2, lim));
   }
-  for (int j = 0; j < 6; ++j) {
-    _mm512_mask_storeu_pd(a[j], 0x3F, A[j]);
-    _mm512_mask_storeu_pd(v[j], 0x3F, V[j]);
+
+  // Descending, ties in index order: lane i's rank counts the larger values
+  // and the equal ones of lower index; a NaN makes the ranks no permutation,
+  // and then index order is kept.
+  const __m512d D = pick<0, 1, 2, 3, 4, 5>(A);
+  alignas(64) double d[8];
+  _mm512_store_pd(d, D);
+  int rank[6];
+  unsigned seen = 0;
+  for (int i = 0; i < 6; ++i) {
+    const __m512d di = _mm512_set1_pd(d[i]);
+    const auto below = static_cast<__mmask8>(lane(i) - 1), above = static_cast<__mmask8>(0x3F & ~(2 * lane(i) - 1));
+    const unsigned ge = _mm512_mask_cmp_pd_mask(below, D, di, _CMP_NLT_UQ);  // !(d_j < d_i)
+    const unsigned gt = _mm512_mask_cmp_pd_mask(above, D, di, _CMP_GT_OQ);
+    rank[i] = __builtin_popcount(ge | gt);
+    seen |= 1u << rank[i];
   }
-  return run;
+  if (seen != 0x3Fu)
+    for (int i = 0; i < 6; ++i) rank[i] = i;
+  // Signs: the largest-magnitude component (the first of equal ones)
+  // positive: the first lane holding the column's largest |v|.
+  for (int i = 0; i < 6; ++i) {
+    const __m512d mag = _mm512_andnot_pd(sign, V[i]);
+    const __mmask8 top = _mm512_mask_cmp_pd_mask(0x3F, mag, _mm512_set1_pd(_mm512_reduce_max_pd(mag)), _CMP_EQ_OQ);
+    const __m512d lead = broadcast(V[i], __builtin_ctz(top | 0x40u));  // 0x40: lane 6 (0) if none
+    const __m512d out = _mm512_xor_pd(V[i], _mm512_and_pd(sign, lead));
+    _mm512_mask_storeu_pd(vectors + 6 * rank[i], 0x3F, out);
+    values[rank[i]] = scale * d[i];
+  }
+  return sweeps;
 }
 
 #else
 
 bool jacobi6_avx512_available() { return false; }
-JacobiRun jacobi6_avx512_sweeps(double (&)[6][6], double (&)[6][6], const JacobiLimits&) { return {}; }
+int jacobi6_avx512_decompose(const double*, const JacobiRules&, double*, double*) { return 0; }
 
 #endif
 

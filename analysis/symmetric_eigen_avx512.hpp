@@ -1,8 +1,9 @@
 // The AVX-512 path of the 6×6 Jacobi solver (analysis/symmetric_eigen.cpp):
 // sweeps of the same parallel ordering with the whole matrix in vector
-// registers and approximate rotations (the method and its error are in
+// registers and approximate rotations, and the set-up, final step and
+// sorting in vector form (the method and its error are in
 // symmetric_eigen_avx512.cpp). symmetric_eigen() runs it where the CPU has
-// AVX-512 and finishes with its own convergence test and final step.
+// AVX-512.
 #pragma once
 
 namespace swivel::detail {
@@ -11,28 +12,24 @@ namespace swivel::detail {
 // AVX-512 F, BW, CD, DQ, VL), decided once.
 bool jacobi6_avx512_available();
 
-// The limits of symmetric_eigen.cpp's iteration, scaled to the matrix.
-struct JacobiLimits {
-  double skip = 0;         // pairs with |a_pq| ≤ skip are not rotated
-  double stop2 = 0;        // converged when off(A)² = Σ_{i<j} a_ij² ≤ stop2
-  double final2 = 0;       // the final step is tried when off(A)² ≤ final2 ...
-  double final_theta = 0;  // ... and taken when ‖T‖_F ≤ final_theta
-  double final_bound = 0;  // and its eigenvalue bound ≤ final_bound
-  double fro = 0;          // ‖A‖_F
-  int max_sweeps = 0;      // sweeps left
+// The rules of symmetric_eigen.cpp's iteration (its constants), relative
+// to ‖A‖_F where they are tolerances.
+struct JacobiRules {
+  double skip = 0;         // pairs with |a_pq| ≤ skip·‖A‖_F are not rotated
+  double stop = 0;         // converged when off(A) ≤ stop·‖A‖_F
+  double try_final = 0;    // the final step is tried when off(A) ≤ try_final·‖A‖_F ...
+  double final_theta = 0;  // ... and taken when ‖T‖_F ≤ final_theta and its bound ≤ stop·‖A‖_F
+  double scale_low = 0;    // A is scaled by a power of two when max |a_ij| is outside
+  double scale_high = 0;   // [scale_low, scale_high]
+  int max_sweeps = 0;
 };
 
-struct JacobiRun {
-  int sweeps = 0;     // full sweeps done (≥ 1)
-  bool done = false;  // converged, or the final step taken
-};
-
-// Sweeps on A (symmetric, both triangles of a; a[j] is row j = column j)
-// and V (v[j] = column j) until converged, or until the final first-order
-// step of symmetric_eigen.cpp is tried and its bound holds (then taken on
-// V), or max_sweeps are done. a and v hold the result (A and V orthogonally
-// similar to the input to rounding: V_out = V_in·G, A_out = Gᵀ A_in G, G
-// orthogonal). Call only where available().
-JacobiRun jacobi6_avx512_sweeps(double (&a)[6][6], double (&v)[6][6], const JacobiLimits& limits);
+// symmetric_eigen() where available(): the whole decomposition of the 6×6
+// A (column-major, read as ½(A + Aᵀ)) with the same rules and output as
+// the portable code — values descending (ties in index order; a NaN or ∞
+// entry gives NaN values and V = I), vectors[6·i + r] = component r of the
+// unit eigenvector of values[i], its largest-magnitude component (the
+// first of equal ones) positive. Returns the full sweeps done.
+int jacobi6_avx512_decompose(const double* A, const JacobiRules& rules, double* values, double* vectors);
 
 }  // namespace swivel::detail

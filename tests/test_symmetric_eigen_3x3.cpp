@@ -34,7 +34,10 @@ Errors check(const Mat3& A) {
   const SymmetricEigen3x3 es = symmetric_eigen_3x3(A);
   const Eigen::SelfAdjointEigenSolver<Mat3> ref(A);
   const Vec3 ref_values = ref.eigenvalues().reverse();
-  const double n = A.stableNorm();  // (no overflow at 1e300)
+  // ‖A‖_F without overflow at 1e300 (Eigen 3.4's stableNorm() trips a
+  // block assertion on a fixed-size matrix in builds with assertions on).
+  const double big = A.cwiseAbs().maxCoeff();
+  const double n = big > 0 ? big * (A / big).norm() : 0.0;
   Errors e;
   if (n == 0) return e;
   e.values = (es.values / n - ref_values / n).cwiseAbs().maxCoeff();
