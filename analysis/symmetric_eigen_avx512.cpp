@@ -142,7 +142,8 @@ SWIVEL_AVX512_INLINE void jacobi_round(__m512d (&A)[6], __m512d (&V)[6], __m512d
   // lanes of a pair then compute the same rotation, bit for bit, and G is
   // orthogonal to rounding (with a_pq and a_qp apart by ε‖A‖ the angles of
   // a close pair, d ≪ ‖A‖, would differ by ε‖A‖/d).
-  const __m512d P_own = pick<partner(R, 0), partner(R, 1), partner(R, 2), partner(R, 3), partner(R, 4), partner(R, 5)>(A);
+  const __m512d P_own =
+      pick<partner(R, 0), partner(R, 1), partner(R, 2), partner(R, 3), partner(R, 4), partner(R, 5)>(A);
   const __m512d P = _mm512_mask_blend_pd(lower_lanes(R), _mm512_permutexvar_pd(partners, P_own), P_own);
   const __m512d Dp = _mm512_permutexvar_pd(partners, Dg);
   // d = a_qq − a_pp in both lanes of a pair, bit for bit (one rounding of
@@ -158,15 +159,17 @@ SWIVEL_AVX512_INLINE void jacobi_round(__m512d (&A)[6], __m512d (&V)[6], __m512d
   // N and D scaled by r² ≈ 1/hi² (r beside the products, off the chain).
   const __m512d r = _mm512_rcp14_pd(hi), r2 = _mm512_mul_pd(r, r);
   const __m512d N = _mm512_mul_pd(_mm512_mul_pd(lo, hi), r2);
-  const __m512d D = _mm512_mul_pd(
-      _mm512_fmadd_pd(_mm512_mul_pd(_mm512_set1_pd(4.0), hi), hi, _mm512_mul_pd(_mm512_set1_pd(1.25), _mm512_mul_pd(lo, lo))), r2);
+  const __m512d lo2 = _mm512_mul_pd(_mm512_set1_pd(1.25), _mm512_mul_pd(lo, lo));
+  const __m512d D = _mm512_mul_pd(_mm512_fmadd_pd(_mm512_mul_pd(_mm512_set1_pd(4.0), hi), hi, lo2), r2);
   const __m512d D2 = _mm512_mul_pd(D, D);
   const __m512d cos_n = _mm512_fnmadd_pd(N, N, D2), sin_n = _mm512_mul_pd(_mm512_add_pd(N, N), D);
-  const __m512d k = _mm512_set1_pd(0.70710678118654752440);
-  const __m512d c_w = _mm512_mask_blend_pd(swapped, cos_n, _mm512_mul_pd(k, _mm512_add_pd(cos_n, sin_n)));
-  const __m512d s_w = _mm512_mask_blend_pd(swapped, sin_n, _mm512_mul_pd(k, _mm512_sub_pd(cos_n, sin_n)));  // ≥ 0
+  const __m512d half_sqrt2 = _mm512_set1_pd(0.70710678118654752440);
+  const __m512d c_w = _mm512_mask_blend_pd(swapped, cos_n, _mm512_mul_pd(half_sqrt2, _mm512_add_pd(cos_n, sin_n)));
+  const __m512d s_w =
+      _mm512_mask_blend_pd(swapped, sin_n, _mm512_mul_pd(half_sqrt2, _mm512_sub_pd(cos_n, sin_n)));  // ≥ 0
   // S: sgn(Y)·s, negated on the lower lane.
-  const __m512d flip = _mm512_xor_pd(_mm512_and_pd(sign, Y), _mm512_mask_blend_pd(lower_lanes(R), _mm512_setzero_pd(), sign));
+  const __m512d lower_sign = _mm512_mask_blend_pd(lower_lanes(R), _mm512_setzero_pd(), sign);
+  const __m512d flip = _mm512_xor_pd(_mm512_and_pd(sign, Y), lower_sign);
   const __m512d c_n = _mm512_mask_blend_pd(rotated, one, c_w);
   const __m512d S_n = _mm512_maskz_mov_pd(rotated, _mm512_xor_pd(s_w, flip));
   const __m512d den = _mm512_mask_blend_pd(rotated, one, _mm512_fmadd_pd(N, N, D2));
@@ -175,7 +178,8 @@ SWIVEL_AVX512_INLINE void jacobi_round(__m512d (&A)[6], __m512d (&V)[6], __m512d
   // pair (c_n and s_n are the same in both lanes of a pair, S_n = ∓s_n):
   // A' = inv_i·inv_j·(column-combined rows), V' = inv_j·(combined columns).
   __m512d Rt[6];
-  for (int j = 0; j < 6; ++j) Rt[j] = _mm512_fmadd_pd(c_n, A[j], _mm512_mul_pd(S_n, _mm512_permutexvar_pd(partners, A[j])));
+  for (int j = 0; j < 6; ++j)
+    Rt[j] = _mm512_fmadd_pd(c_n, A[j], _mm512_mul_pd(S_n, _mm512_permutexvar_pd(partners, A[j])));
   // The pair's own entry by the 2×2 formula, a'_pq = (c² − s²)·a_pq − c·s·d
   // (numerators; s = −S_n on the lower lane, S_n on the upper): its rounding
   // is ~ε·|a_pq|, where the general row/column update would leave ~ε·a_pp
@@ -184,8 +188,8 @@ SWIVEL_AVX512_INLINE void jacobi_round(__m512d (&A)[6], __m512d (&V)[6], __m512d
   const __m512d s_pair = _mm512_mul_pd(_mm512_sub_pd(_mm512_setzero_pd(), L), S_n);
   const __m512d pair_n = _mm512_fmsub_pd(_mm512_fmsub_pd(c_n, c_n, _mm512_mul_pd(s_pair, s_pair)), P,
                                          _mm512_mul_pd(_mm512_mul_pd(c_n, s_pair), d));
-  // c_n and S_n go through memory to be broadcast (loads, off the shuffle
-  // unit, which the rows' permutes keep busy); inv, late, by a permute.
+  // c_n and S_n are broadcast from memory (loads; as fast as permutes here),
+  // inv, which comes last, by a permute.
   alignas(64) double c_mem[8], s_mem[8];
   _mm512_store_pd(c_mem, c_n);
   _mm512_store_pd(s_mem, S_n);
@@ -202,6 +206,10 @@ SWIVEL_AVX512_INLINE void jacobi_round(__m512d (&A)[6], __m512d (&V)[6], __m512d
   }
 }
 
+// The rules scaled to one matrix.
+struct Limits {
+  double skip = 0, stop2 = 0, final2 = 0, final_theta = 0, final_bound = 0, fro = 0;
+};
 
 // The final first-order step of symmetric_eigen.cpp (the same T, bound
 // and test; see there): T_ij = a_ij/(a_jj − a_ii) for i ≠ j (0 for the
@@ -209,11 +217,6 @@ SWIVEL_AVX512_INLINE void jacobi_round(__m512d (&A)[6], __m512d (&V)[6], __m512d
 // off-diagonal part), and if θ ≤ final_theta and ‖E_s‖_F + 2ωθ + 2θ²‖A‖_F
 // ≤ final_bound, V ← V(I + T). Column j of T in a register: lanes i of
 // A_j/(a_jj − a_ii). Returns whether it was taken.
-// The rules scaled to one matrix.
-struct Limits {
-  double skip = 0, stop2 = 0, final2 = 0, final_theta = 0, final_bound = 0, fro = 0;
-};
-
 SWIVEL_AVX512_INLINE bool final_step(const __m512d (&A)[6], __m512d (&V)[6], double off2, const Limits& lim) {
   const __m512d sign = _mm512_set1_pd(-0.0), skip = _mm512_set1_pd(lim.skip);
   const __m512d Dg = pick<0, 1, 2, 3, 4, 5>(A);
