@@ -92,7 +92,8 @@ Study parse_study(const std::string& text, const std::string& file) {
   const YAML::Node root = load_yaml(text, file);
   if (!root || root.IsNull()) throw InputError(file + ":1: (file): empty study file");
   r.only_keys(root, "", {"name", "description", "robot", "tool", "path", "orientation", "configuration", "psi_reference",
-                         "metric", "tool_speed_m_s", "map", "profile", "planner", "placement"});
+                         "metric", "tool_speed_m_s", "map", "profile", "planner", "placement", "environment",
+                         "path_obstacles", "constraints"});
   Study st;
   st.file = file;
   st.name = r.text(r.need(root, "", "name"), "name");
@@ -236,7 +237,8 @@ Study parse_study(const std::string& text, const std::string& file) {
   else if (kind == "yoshikawa") st.metric.kind = MetricKind::Yoshikawa;
   else if (kind == "M") st.metric.kind = MetricKind::M;
   else if (kind == "c_tot") st.metric.kind = MetricKind::CTot;
-  else r.fail(mn["kind"], "metric.kind", "unknown metric '" + kind + "'", "k_xx, k_u, yoshikawa, M, c_tot");
+  else if (kind == "clearance") st.metric.kind = MetricKind::Clearance;
+  else r.fail(mn["kind"], "metric.kind", "unknown metric '" + kind + "'", "k_xx, k_u, yoshikawa, M, c_tot, clearance");
   if ((st.metric.kind == MetricKind::KXX || st.metric.kind == MetricKind::KU) && st.robot.stiffness_kind == "none")
     r.fail(mn["kind"], "metric.kind", "a stiffness metric, but robot '" + st.robot.name + "' has no joint stiffness (" +
                                           st.robot.stiffness_source + ")", "yoshikawa, M, c_tot, or a robot with stiffness");
@@ -325,6 +327,52 @@ Study parse_study(const std::string& text, const std::string& file) {
       st.placement_resolution_rad = d * kDeg;
     }
   }
+
+  // Issue 15: the environment (read by meshes/collision/study_environment.hpp)
+  // and the floors on what "feasible" means.
+  if (const YAML::Node en = root["environment"]) {
+    if (en.IsScalar()) {
+      const std::string f = r.text(en, "environment");
+      st.environment_file = !f.empty() && f[0] == '/' ? f : directory_of(file) + "/" + f;
+    } else if (en.IsMap()) {
+      st.environment_file = file;
+      st.environment_inline = true;
+    } else {
+      r.fail(en, "environment", "must be a file name or a mapping", "environment: FILE.yaml, or floor_z_m, padding_m, self_collision, allowed_contacts, obstacles");
+    }
+  }
+  if (const YAML::Node po = root["path_obstacles"]) {
+    if (st.environment_file.empty()) r.fail(po, "path_obstacles", "needs an environment", "with environment: FILE or inline keys");
+    if (!po.IsSequence()) r.fail(po, "path_obstacles", "must be a list of obstacle names", "[name, ...]");
+    for (const auto& n : po) st.path_obstacles.push_back(r.text(n, "path_obstacles"));
+  }
+  if (const YAML::Node cn = root["constraints"]) {
+    r.only_keys(cn, "constraints", {"min_condition", "limit_margin_deg", "min_clearance_m"});
+    if (cn["min_condition"]) {
+      st.constraints.min_condition = r.number(cn["min_condition"], "constraints.min_condition");
+      if (!(st.constraints.min_condition >= 0 && st.constraints.min_condition < 1))
+        r.fail(cn["min_condition"], "constraints.min_condition", "must lie in [0, 1), got " + cn["min_condition"].Scalar(), "0 <= sigma_min/sigma_max < 1");
+    }
+    if (cn["limit_margin_deg"]) {
+      const double d = r.number(cn["limit_margin_deg"], "constraints.limit_margin_deg");
+      if (!(d >= 0 && d < 60)) r.fail(cn["limit_margin_deg"], "constraints.limit_margin_deg", "out of range, got " + cn["limit_margin_deg"].Scalar(), "0..60");
+      st.constraints.limit_margin_rad = d * kDeg;
+      try {
+        (void)with_limit_margin(st.robot, st.constraints.limit_margin_rad);
+      } catch (const InputError& e) {
+        r.fail(cn["limit_margin_deg"], "constraints.limit_margin_deg", e.what(), "below half of every joint's range");
+      }
+    }
+    if (cn["min_clearance_m"]) {
+      st.constraints.min_clearance_m = r.number(cn["min_clearance_m"], "constraints.min_clearance_m");
+      if (!(st.constraints.min_clearance_m >= 0 && st.constraints.min_clearance_m <= 1))
+        r.fail(cn["min_clearance_m"], "constraints.min_clearance_m", "out of range, got " + cn["min_clearance_m"].Scalar(), "0..1 m");
+      if (st.constraints.min_clearance_m > 0 && st.environment_file.empty())
+        r.fail(cn["min_clearance_m"], "constraints.min_clearance_m", "needs an environment", "with environment: FILE or inline keys");
+    }
+  }
+  if (st.metric.kind == MetricKind::Clearance && st.environment_file.empty())
+    r.fail(mn["kind"], "metric.kind", "clearance needs an environment", "with environment: FILE or inline keys");
   return st;
 }
 

@@ -11,6 +11,7 @@
 #include "analysis/studies/path.hpp"
 #include "analysis/model/robot.hpp"
 #include "analysis/kinematics/ik.hpp"
+#include "analysis/studies/feasibility.hpp"
 
 namespace swivel {
 
@@ -28,7 +29,14 @@ enum class Cell : std::uint8_t {
   Feasible = 0,          // every path point has IK within the limits
   OutsideWorkspace = 1,  // some point is out of reach (exact wrist test)
   JointLimits = 2,       // all reachable, but the joint limits fail
+  // Issue 15, with an environment or constraints: some point has ψ within
+  // the limits, but none of its sampled ψ (the arcs' midpoints and the 1°
+  // grid) is clear of collisions (within min_clearance_m) ...
+  Collision = 3,
+  // ... or clear but below the conditioning floor (min_condition).
+  Constraint = 4,
 };
+const char* cell_name(Cell c);  // "feasible", "outside_workspace", "joint_limits", "collision", "constraint"
 
 struct FeasibilityMaps {
   Grid grid;
@@ -45,12 +53,15 @@ struct FeasibilityMaps {
 };
 
 // `configurations`: a cell is feasible when one of them is (no change of
-// configuration along the path).
+// configuration along the path). With `feasibility` active, every map tests
+// its states exactly (feasibility.hpp): a fixed-ψ map at its ψ, the band
+// map on its 1° grid, the some-ψ and constant-ψ maps on the arcs'
+// midpoints and the 1° grid within them; `robot` carries any limit margin.
 FeasibilityMaps feasibility_maps(const Robot& robot, const Path& path, const std::vector<int>& configurations,
                                  PsiReference ref, const Grid& grid, const std::vector<double>& psi,
                                  const std::vector<Interval>& bands,
                                  const std::function<void(int, int)>& progress = {},
-                                 const ParallelOptions& parallel = {});
+                                 const ParallelOptions& parallel = {}, const Feasibility& feasibility = {});
 
 // Seed 000 eq. (94): d_se² < ‖p − (0, 0, d_bs)‖² ≤ (d_se + d_ew)².
 bool inside_sphere_shell(const Robot& robot, const Vec3& p);

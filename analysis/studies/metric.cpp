@@ -15,6 +15,7 @@ std::string metric_name(const Metric& m) {
     case MetricKind::Yoshikawa: return "yoshikawa";
     case MetricKind::M: return "M";
     case MetricKind::CTot: return "c_tot";
+    case MetricKind::Clearance: return "clearance";
   }
   return "";
 }
@@ -24,6 +25,7 @@ std::string metric_unit(const Metric& m) {
     case MetricKind::KXX:
     case MetricKind::KU: return "N/m";
     case MetricKind::M: return "m/rad";
+    case MetricKind::Clearance: return "m";
     default: return "";
   }
 }
@@ -57,6 +59,12 @@ std::optional<double> metric_of(const Robot& robot, const Joints& q, double psi,
       const double c_g = joint_limit_indices(robot, *joint_arcs, q, psi).all;
       const double c_m = manipulability_index(capacity_toward(mp, at.next_wrist), at.sigma_max);
       return total_index(c_g, c_m, m.priority);
+    }
+    case MetricKind::Clearance: {
+      if (!at.collision) return std::nullopt;
+      const double d = at.collision->clearance(q);
+      if (!std::isfinite(d)) return std::nullopt;
+      return d;
     }
   }
   return std::nullopt;

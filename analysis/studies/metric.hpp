@@ -7,6 +7,7 @@
 
 #include "analysis/redundancy/intervals.hpp"
 #include "analysis/model/robot.hpp"
+#include "analysis/studies/feasibility.hpp"
 
 namespace swivel {
 
@@ -16,6 +17,7 @@ enum class MetricKind {
   Yoshikawa,  // √det(J Jᵀ) of the whole Jacobian (seed 001 §3.2)
   M,          // seed 001's capacity toward the next point (eq. (3.32)), m/s per rad/s
   CTot,       // seed 001's c_TOT (eq. (4.10)) with priority p
+  Clearance,  // the arm's smallest distance to itself and the cell, m (issue 15; needs an environment)
 };
 
 struct Metric {
@@ -31,6 +33,7 @@ std::string metric_unit(const Metric& m);  // "N/m", "", ...
 struct MetricPoint {
   Vec3 next_wrist = Vec3::Zero();  // M and CTot: P_M, the wrist centre of the next point
   double sigma_max = 0;            // CTot: σ_MAX of this configuration (seed 001 eq. (4.7))
+  const ArmCollision* collision = nullptr;  // Clearance: the environment (undefined without)
 };
 
 // Joint i+1's feasible ψ for one configuration (analysis/redundancy/arcs.hpp:

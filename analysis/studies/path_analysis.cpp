@@ -6,9 +6,10 @@
 namespace swivel {
 
 PathAnalysis analyze_path(const Robot& robot, const Path& path, const std::vector<int>& configurations,
-                          PsiReference ref, const Metric& metric) {
+                          PsiReference ref, const Metric& metric, const Feasibility& feasibility) {
   PathAnalysis a;
   a.configurations = configurations;
+  a.feasibility = feasibility;
   const size_t n = path.poses.size();
   a.forms.resize(n);
   a.arcs.resize(n);
@@ -54,10 +55,12 @@ PathAnalysis analyze_path(const Robot& robot, const Path& path, const std::vecto
 namespace {
 
 std::optional<double> metric_of(const Robot& robot, const PathAnalysis& a, const Metric& metric, int k, int gc,
-                                double psi, const IkSolution& s) {
+                                double psi, const IkSolution& s, bool test = true) {
   if (!s.within_limits) return std::nullopt;
+  if (test && a.feasibility.active() && !a.feasibility.admits(robot, s.q)) return std::nullopt;
   MetricPoint mp = a.metric_points[k];
   mp.sigma_max = a.sigma_max[k][gc];
+  mp.collision = a.feasibility.collision.get();
   return evaluate_metric(robot, s.q, psi, metric, mp, a.arcs[k][gc].joint);
 }
 
@@ -66,6 +69,11 @@ std::optional<double> metric_of(const Robot& robot, const PathAnalysis& a, const
 std::optional<double> metric_at(const Robot& robot, const PathAnalysis& a, const Metric& metric, int k, int gc,
                                 double psi) {
   return metric_of(robot, a, metric, k, gc, psi, joints_at(robot, a.forms[k], psi, gc));
+}
+
+std::optional<double> metric_within_limits(const Robot& robot, const PathAnalysis& a, const Metric& metric, int k,
+                                           int gc, double psi) {
+  return metric_of(robot, a, metric, k, gc, psi, joints_at(robot, a.forms[k], psi, gc), false);
 }
 
 MetricSample metric_sample_at(const Robot& robot, const PathAnalysis& a, const Metric& metric, int k, int gc,

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "analysis/redundancy/arcs.hpp"
+#include "analysis/studies/feasibility.hpp"
 #include "analysis/studies/metric.hpp"
 #include "analysis/studies/path.hpp"
 
@@ -17,17 +18,25 @@ struct PathAnalysis {
   std::vector<MetricPoint> metric_points;      // [point]: P_M for M and c_TOT
   std::vector<std::array<double, 8>> sigma_max;  // [point][gc], CTot only
   int first_unreachable = -1;                  // -1: every point is reachable
+  // Beyond the arcs' joint limits (issue 15): every state metric_at and
+  // metric_sample_at give a value for is admitted by it (collisions,
+  // conditioning); the limit margin is already in `robot`'s limits.
+  Feasibility feasibility;
   bool reachable() const { return first_unreachable < 0; }
 };
 
 // Stops at the first unreachable point (later points are left empty).
 PathAnalysis analyze_path(const Robot& robot, const Path& path, const std::vector<int>& configurations,
-                          PsiReference ref, const Metric& metric);
+                          PsiReference ref, const Metric& metric, const Feasibility& feasibility = {});
 
 // The metric at (point k, gc, ψ), or nothing where q(ψ) is outside the
-// limits or the metric is undefined.
+// limits, not admitted by a.feasibility, or the metric is undefined.
 std::optional<double> metric_at(const Robot& robot, const PathAnalysis& a, const Metric& metric, int k, int gc,
                                 double psi);
+// The same without a.feasibility's test: for callers that test the states
+// they keep, lazily (the planner, planner.cpp).
+std::optional<double> metric_within_limits(const Robot& robot, const PathAnalysis& a, const Metric& metric, int k,
+                                           int gc, double psi);
 
 // q(ψ) of configuration gc at point k with the metric there (metric_at).
 struct MetricSample {

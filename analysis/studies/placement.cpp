@@ -5,9 +5,10 @@
 namespace swivel {
 
 PlacementCell score_placement(const Robot& robot, const Path& placed, const std::vector<int>& configurations,
-                              PsiReference ref, const Metric& metric, const PlannerSettings& settings, double lambda) {
+                              PsiReference ref, const Metric& metric, const PlannerSettings& settings, double lambda,
+                              const Feasibility& feasibility) {
   PlacementCell c;
-  const PathAnalysis a = analyze_path(robot, placed, configurations, ref, metric);
+  const PathAnalysis a = analyze_path(robot, placed, configurations, ref, metric, feasibility);
   if (!a.reachable()) return c;
   const Plan plan = plan_path(robot, placed, a, metric, settings);
   if (!plan.found) return c;
@@ -23,7 +24,7 @@ PlacementCell score_placement(const Robot& robot, const Path& placed, const std:
 Placement best_placement(const Robot& robot, const Path& path, const std::vector<int>& configurations,
                          PsiReference ref, const Metric& metric, const PlannerSettings& settings, const Grid& grid,
                          double lambda, const std::function<void(int, int)>& progress,
-                         const ParallelOptions& parallel) {
+                         const ParallelOptions& parallel, const Feasibility& feasibility) {
   Placement out;
   out.grid = grid;
   out.lambda = lambda;
@@ -31,8 +32,10 @@ Placement best_placement(const Robot& robot, const Path& path, const std::vector
   parallel_for(
       grid.cells(),
       [&](int cell) {
-        out.cells[cell] = score_placement(robot, placed_at(path, grid.x(cell % grid.nx), grid.z(cell / grid.nx)),
-                                          configurations, ref, metric, settings, lambda);
+        const Path placed = placed_at(path, grid.x(cell % grid.nx), grid.z(cell / grid.nx));
+        const Feasibility f =
+            feasibility.active() ? feasibility.placed(placed.poses.front().p - path.poses.front().p) : feasibility;
+        out.cells[cell] = score_placement(robot, placed, configurations, ref, metric, settings, lambda, f);
       },
       progress, parallel);
   for (int c = 0; c < grid.cells(); ++c)

@@ -31,7 +31,8 @@ struct Placement {
 // reach or no plan exists. Each cell is independent of every other, so any
 // split of a grid over threads or machines gives the same cells.
 PlacementCell score_placement(const Robot& robot, const Path& placed, const std::vector<int>& configurations,
-                              PsiReference ref, const Metric& metric, const PlannerSettings& settings, double lambda);
+                              PsiReference ref, const Metric& metric, const PlannerSettings& settings, double lambda,
+                              const Feasibility& feasibility = {});
 
 // The dynamic programme maximises Σ metric (or the worst point, per
 // settings); mean − λ·std is not additive along the path, so each cell's
@@ -39,6 +40,6 @@ PlacementCell score_placement(const Robot& robot, const Path& placed, const std:
 Placement best_placement(const Robot& robot, const Path& path, const std::vector<int>& configurations,
                          PsiReference ref, const Metric& metric, const PlannerSettings& settings, const Grid& grid,
                          double lambda, const std::function<void(int, int)>& progress = {},
-                         const ParallelOptions& parallel = {});
+                         const ParallelOptions& parallel = {}, const Feasibility& feasibility = {});
 
 }  // namespace swivel

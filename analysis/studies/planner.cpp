@@ -1,6 +1,7 @@
 #include "analysis/studies/planner.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -54,6 +55,17 @@ struct Lattice {
   // [point][gc slot][ψ index]
   std::vector<std::vector<std::vector<double>>> metric;  // kNone where invalid
   std::vector<std::vector<std::vector<Joints>>> q;
+  // Under a feasibility (collisions, conditioning: feasibility.hpp) the
+  // states are tested lazily: the programme runs on the joint-limit
+  // lattice, the states of its answer are tested, the blocked ones leave
+  // the lattice (with the run of blocked neighbours along ψ), and it runs
+  // again until its answer is clear. Removing states never raises an
+  // optimum, so the first clear answer is the optimum over the clear
+  // states — the one a programme testing every state would find, at the
+  // cost of testing a few runs of states instead of all of them.
+  enum State : std::uint8_t { Untested, Clear, Blocked };
+  std::vector<std::vector<std::vector<std::uint8_t>>> state;  // [point][gc slot][ψ], when lazy
+  int blocked = 0;  // states removed so far
   double psi(int j) const { return -kPi + j * (2 * kPi / n_psi); }
 };
 
@@ -64,6 +76,8 @@ Lattice build_lattice(const Robot& robot, const PathAnalysis& a, const Metric& m
   const size_t n = a.forms.size(), g = L.gcs.size();
   L.metric.assign(n, std::vector<std::vector<double>>(g, std::vector<double>(L.n_psi, kNone)));
   L.q.assign(n, std::vector<std::vector<Joints>>(g, std::vector<Joints>(L.n_psi, Joints::Zero())));
+  const bool lazy = a.feasibility.active();
+  if (lazy) L.state.assign(n, std::vector<std::vector<std::uint8_t>>(g, std::vector<std::uint8_t>(L.n_psi, Lattice::Untested)));
   for (size_t k = 0; k < n; ++k)
     for (size_t c = 0; c < g; ++c) {
       const IntervalSet& feasible = a.arcs[k][L.gcs[c]].all;
@@ -71,10 +85,54 @@ Lattice build_lattice(const Robot& robot, const PathAnalysis& a, const Metric& m
         const double psi = L.psi(j);
         L.q[k][c][j] = joints_at(robot, a.forms[k], psi, L.gcs[c]).q;
         if (!contains(feasible, psi)) continue;
-        if (const auto v = metric_at(robot, a, metric, int(k), L.gcs[c], psi)) L.metric[k][c][j] = *v;
+        if (const auto v = metric_within_limits(robot, a, metric, int(k), L.gcs[c], psi)) L.metric[k][c][j] = *v;
       }
     }
   return L;
+}
+
+// Tests the states (k, slot[k], idx[k]) of an answer; each blocked one
+// leaves the lattice together with the blocked states next to it along ψ
+// (a collision blocks an arc, not a sample). True when all were clear.
+bool clear_answer(const Robot& robot, const PathAnalysis& a, Lattice& L, const std::vector<int>& slot,
+                  const std::vector<int>& idx) {
+  if (L.state.empty()) return true;
+  auto test = [&](size_t k, int c, int j) {
+    std::uint8_t& st = L.state[k][c][j];
+    if (st == Lattice::Untested) st = a.feasibility.admits(robot, L.q[k][c][j]) ? Lattice::Clear : Lattice::Blocked;
+    if (st == Lattice::Blocked && L.metric[k][c][j] != kNone) {
+      L.metric[k][c][j] = kNone;
+      ++L.blocked;
+    }
+    return st == Lattice::Clear;
+  };
+  auto block_point = [&](size_t k) {
+    for (size_t c = 0; c < L.state[k].size(); ++c)
+      for (int j = 0; j < L.n_psi; ++j) {
+        L.state[k][c][j] = Lattice::Blocked;
+        if (L.metric[k][c][j] != kNone) {
+          L.metric[k][c][j] = kNone;
+          ++L.blocked;
+        }
+      }
+  };
+  bool clear = true;
+  for (size_t k = 0; k < slot.size(); ++k) {
+    const int c = slot[k], j0 = idx[k];
+    if (test(k, c, j0)) continue;
+    clear = false;
+    // The flange body and the tool do not move with ψ (nor with the
+    // configuration): when they collide, every state of the point does.
+    if (a.feasibility.collision &&
+        a.feasibility.collision->flange_collides(L.q[k][c][j0], a.feasibility.constraints.min_clearance_m)) {
+      block_point(k);
+      continue;
+    }
+    for (int dir : {-1, 1})
+      for (int j = (j0 + dir + L.n_psi) % L.n_psi; j != j0 && L.metric[k][c][j] != kNone; j = (j + dir + L.n_psi) % L.n_psi)
+        if (test(k, c, j)) break;
+  }
+  return clear;
 }
 
 bool within_bounds(const Joints& a, const Joints& b, const Joints& bound) {
@@ -224,28 +282,27 @@ std::string speed_failure(const Robot& robot, const Path& path, const Lattice& L
 
 }  // namespace
 
-Plan plan_path(const Robot& robot, const Path& path, const PathAnalysis& a, const Metric& metric,
-               const PlannerSettings& st) {
-  Plan plan;
-  if (!a.reachable()) {
-    plan.why = describe_point(path, a.first_unreachable) + " is out of reach";
-    return plan;
-  }
-  const Lattice L = build_lattice(robot, a, metric, st.resolution_rad);
-  const int n = int(a.forms.size()), g = int(L.gcs.size()), N = L.n_psi;
+namespace {
+
+// The programme's answer on the lattice as it stands: the state of every
+// point (slot = configuration, idx = ψ), or false with why.
+bool best_answer(const Robot& robot, const Path& path, const Lattice& L, const PlannerSettings& st, std::vector<int>& slot,
+                 std::vector<int>& idx, std::string& why) {
+  const int n = int(L.metric.size()), g = int(L.gcs.size()), N = L.n_psi;
   for (int k = 0; k < n; ++k) {
     bool any = false;
     for (int c = 0; c < g && !any; ++c)
       for (int j = 0; j < N && !any; ++j) any = L.metric[k][c][j] != kNone;
     if (!any) {
-      plan.why = describe_point(path, k) + ": no psi keeps the joints within their limits in the allowed configurations";
-      return plan;
+      why = describe_point(path, k) + (L.blocked > 0 ? ": no psi within the joint limits is clear of collisions and the constraints"
+                                                     : ": no psi keeps the joints within their limits in the allowed configurations");
+      return false;
     }
   }
   SumDp dp;
   if (!sum_dp(robot, path, L, st, kNone, dp)) {
-    plan.why = speed_failure(robot, path, L, st, dp.stuck);
-    return plan;
+    why = speed_failure(robot, path, L, st, dp.stuck);
+    return false;
   }
   if (st.objective == PlanObjective::Worst) {
     // Maximise the worst point first: the largest threshold t for which a
@@ -277,7 +334,6 @@ Plan plan_path(const Robot& robot, const Path& path, const PathAnalysis& a, cons
         bc = c;
         bj = j;
       }
-  std::vector<int> slot(n), idx(n);
   for (int k = n - 1; k >= 0; --k) {
     slot[k] = bc;
     idx[k] = bj;
@@ -287,10 +343,35 @@ Plan plan_path(const Robot& robot, const Path& path, const PathAnalysis& a, cons
       bj = pj;
     }
   }
+  return true;
+}
+
+}  // namespace
+
+Plan plan_path(const Robot& robot, const Path& path, const PathAnalysis& a, const Metric& metric,
+               const PlannerSettings& st) {
+  Plan plan;
+  if (!a.reachable()) {
+    plan.why = describe_point(path, a.first_unreachable) + " is out of reach";
+    return plan;
+  }
+  Lattice L = build_lattice(robot, a, metric, st.resolution_rad);
+  const int n = int(a.forms.size());
+  std::vector<int> slot(n), idx(n);
+  while (true) {
+    if (!best_answer(robot, path, L, st, slot, idx, plan.why)) {
+      if (L.blocked > 0 && plan.why.find("clear of collisions") == std::string::npos)
+        plan.why += " (" + std::to_string(L.blocked) + " states within the joint limits blocked by collisions or the constraints)";
+      return plan;
+    }
+    if (clear_answer(robot, a, L, slot, idx)) break;
+  }
   plan.found = true;
   fill_step_details(robot, path, L, st, slot, idx, plan);
   return summarized(std::move(plan), st.objective);
 }
+
+
 
 Plan best_constant_psi(const Robot& robot, const Path& path, const PathAnalysis& a, const Metric& metric,
                        const PlannerSettings& st) {
@@ -299,8 +380,11 @@ Plan best_constant_psi(const Robot& robot, const Path& path, const PathAnalysis&
     best.why = describe_point(path, a.first_unreachable) + " is out of reach";
     return best;
   }
-  const Lattice L = build_lattice(robot, a, metric, st.resolution_rad);
+  Lattice L = build_lattice(robot, a, metric, st.resolution_rad);
   const int n = int(a.forms.size());
+  // Every constant ψ within the limits at every point, best first; under a
+  // feasibility the first whose states are all clear (lazily, as plan_path).
+  std::vector<Plan> candidates;
   for (size_t c = 0; c < L.gcs.size(); ++c)
     for (int j = 0; j < L.n_psi; ++j) {
       bool ok = true;
@@ -309,10 +393,17 @@ Plan best_constant_psi(const Robot& robot, const Path& path, const PathAnalysis&
       Plan p;
       p.found = true;
       fill_step_details(robot, path, L, st, std::vector<int>(n, int(c)), std::vector<int>(n, j), p);
-      p = summarized(std::move(p), st.objective);
-      if (!best.found || p.objective > best.objective) best = p;
+      candidates.push_back(summarized(std::move(p), st.objective));
     }
-  if (!best.found) best.why = "no constant psi is feasible along the whole path";
+  // Stable: among equal objectives the first in (configuration, ψ) order, as before.
+  std::stable_sort(candidates.begin(), candidates.end(), [](const Plan& x, const Plan& y) { return x.objective > y.objective; });
+  for (const Plan& p : candidates) {
+    const int c = int(std::find(L.gcs.begin(), L.gcs.end(), p.steps.front().gc) - L.gcs.begin());
+    const int j = int(std::lround((p.steps.front().psi + kPi) / (2 * kPi / L.n_psi))) % L.n_psi;
+    if (clear_answer(robot, a, L, std::vector<int>(n, c), std::vector<int>(n, j))) return p;
+  }
+  best.why = L.blocked > 0 ? "no constant psi is clear of collisions and the constraints along the whole path"
+                           : "no constant psi is feasible along the whole path";
   return best;
 }
 

@@ -6,8 +6,8 @@ namespace swivel {
 
 Placement placement_search(const Study& st, const std::function<void(int, int)>& progress,
                            const ParallelOptions& parallel) {
-  return best_placement(st.robot, st.path, st.configurations, st.reference, st.metric, st.placement_planner(), st.placement_grid,
-                        st.placement_lambda, progress, parallel);
+  return best_placement(st.limited_robot(), st.path, st.configurations, st.reference, st.metric, st.placement_planner(),
+                        st.placement_grid, st.placement_lambda, progress, parallel, st.feasibility());
 }
 
 std::optional<ProfileResults> best_placement_profile(const Study& st, const Placement& pl) {

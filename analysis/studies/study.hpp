@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include "analysis/studies/feasibility.hpp"
 #include "analysis/studies/feasibility_map.hpp"
 #include "analysis/studies/metric.hpp"
 #include "analysis/studies/path.hpp"
@@ -37,6 +40,22 @@ struct Study {
   Grid placement_grid;
   double placement_lambda = 1.0;
   double placement_resolution_rad = 2.0 * kPi / 180;
+  // Issue 15: the cell (`environment:`) and the floors on "feasible"
+  // (`constraints:`). The environment is geometry, read above analysis/
+  // (meshes/collision/study_environment.hpp) into `collision`: a file
+  // (resolved against the study's folder), or the study file itself when
+  // its keys are inline.
+  std::string environment_file;
+  bool environment_inline = false;
+  // `path_obstacles:` the environment's obstacles that belong to the
+  // workpiece: where the maps and the placement search move the path, they
+  // move with it (the others, and the floor, stay in the robot's cell).
+  std::vector<std::string> path_obstacles;
+  Constraints constraints;
+  std::shared_ptr<const ArmCollision> collision;  // null until loaded (or without an environment)
+  Feasibility feasibility() const { return {constraints, collision}; }
+  // The robot whose limits the study's arcs use: the margin applied.
+  Robot limited_robot() const { return with_limit_margin(robot, constraints.limit_margin_rad); }
 
   // The planner of the placement search: the study's, on the coarser ψ grid.
   PlannerSettings placement_planner() const {

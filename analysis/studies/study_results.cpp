@@ -15,19 +15,21 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 ProfileResults profile_at(const Study& st, double x_m, double z_m) {
   ProfileResults out;
+  const Robot robot = st.limited_robot();
   out.x_m = x_m;
   out.z_m = z_m;
   out.path = placed_at(st.path, x_m, z_m);
-  out.analysis = analyze_path(st.robot, out.path, st.configurations, st.reference, st.metric);
+  const Feasibility feasibility = st.feasibility().placed(out.path.poses.front().p - st.path.poses.front().p);
+  out.analysis = analyze_path(robot, out.path, st.configurations, st.reference, st.metric, feasibility);
   if (out.analysis.reachable()) {
-    out.optimum = pointwise_optimum(st.robot, out.analysis, st.metric);
+    out.optimum = pointwise_optimum(robot, out.analysis, st.metric);
     for (size_t k = 1; k < out.optimum.size(); ++k) {
       if (!out.optimum[k].feasible || !out.optimum[k - 1].feasible) continue;
-      const Joints a = joints_at(st.robot, out.analysis.forms[k - 1], out.optimum[k - 1].psi, out.optimum[k - 1].gc).q;
-      const Joints b = joints_at(st.robot, out.analysis.forms[k], out.optimum[k].psi, out.optimum[k].gc).q;
+      const Joints a = joints_at(robot, out.analysis.forms[k - 1], out.optimum[k - 1].psi, out.optimum[k - 1].gc).q;
+      const Joints b = joints_at(robot, out.analysis.forms[k], out.optimum[k].psi, out.optimum[k].gc).q;
       out.optimum_speed_ratio = std::max(
           out.optimum_speed_ratio,
-          speed_ratio(st.robot, a, b, out.path.s_m[k] - out.path.s_m[k - 1], st.planner.tool_speed_m_s));
+          speed_ratio(robot, a, b, out.path.s_m[k] - out.path.s_m[k - 1], st.planner.tool_speed_m_s));
     }
     for (double psi : st.profile_psi) {
       ConstantPsiProfile c;
@@ -36,7 +38,7 @@ ProfileResults profile_at(const Study& st, double x_m, double z_m) {
       // The configuration feasible at the most points, then with the best Σ.
       std::pair<int, double> best{-1, 0.0};
       for (int gc : st.configurations) {
-        auto m = constant_psi_profile(st.robot, out.analysis, st.metric, gc, psi);
+        auto m = constant_psi_profile(robot, out.analysis, st.metric, gc, psi);
         std::pair<int, double> score{0, 0.0};
         for (const auto& v : m)
           if (v) {
@@ -52,8 +54,8 @@ ProfileResults profile_at(const Study& st, double x_m, double z_m) {
       out.constant.push_back(std::move(c));
     }
   }
-  out.plan = plan_path(st.robot, out.path, out.analysis, st.metric, st.planner);
-  out.best_constant = best_constant_psi(st.robot, out.path, out.analysis, st.metric, st.planner);
+  out.plan = plan_path(robot, out.path, out.analysis, st.metric, st.planner);
+  out.best_constant = best_constant_psi(robot, out.path, out.analysis, st.metric, st.planner);
   return out;
 }
 
@@ -61,11 +63,18 @@ StudyResults run_study(const Study& st, const std::function<void(const std::stri
                        const ParallelOptions& parallel) {
   StudyResults out;
   auto t0 = std::chrono::steady_clock::now();
-  out.maps = feasibility_maps(st.robot, st.path, st.configurations, st.reference, st.map_grid, st.map_psi, st.map_bands(),
-                              progress ? std::function<void(int, int)>([&](int d, int t) { progress("maps", d, t); })
-                                       : std::function<void(int, int)>(),
-                              parallel);
+  const auto report = [&](const char* stage) {
+    return progress ? std::function<void(int, int)>([&, stage](int d, int t) { progress(stage, d, t); })
+                    : std::function<void(int, int)>();
+  };
+  out.maps = feasibility_maps(st.limited_robot(), st.path, st.configurations, st.reference, st.map_grid, st.map_psi,
+                              st.map_bands(), report("maps"), parallel, st.feasibility());
   out.maps_s = seconds_since(t0);
+  if (st.feasibility().active()) {
+    // The maps as the seeds posed them (joint limits only), beside the cell's.
+    out.maps_as_posed = feasibility_maps(st.robot, st.path, st.configurations, st.reference, st.map_grid, st.map_psi,
+                                         st.map_bands(), report("maps (joint limits only)"), parallel);
+  }
 
   t0 = std::chrono::steady_clock::now();
   out.profile = profile_at(st, st.profile_x_m, st.profile_z_m);
@@ -73,12 +82,17 @@ StudyResults run_study(const Study& st, const std::function<void(const std::stri
 
   if (st.has_placement) {
     t0 = std::chrono::steady_clock::now();
-    out.placement = placement_search(
-        st, progress ? std::function<void(int, int)>([&](int d, int t) { progress("placement", d, t); })
-                     : std::function<void(int, int)>(),
-        parallel);
+    out.placement = placement_search(st, report("placement"), parallel);
     out.placement_s = seconds_since(t0);
     out.best_profile = best_placement_profile(st, *out.placement);
+    if (st.feasibility().active()) {
+      // Side by side: the placement as the seed posed it (joint limits only).
+      Study posed = st;
+      posed.constraints = {};
+      posed.collision = nullptr;
+      out.placement_as_posed = placement_search(posed, report("placement (joint limits only)"), parallel);
+      out.best_profile_as_posed = best_placement_profile(posed, *out.placement_as_posed);
+    }
   }
   return out;
 }

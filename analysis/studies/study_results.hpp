@@ -42,6 +42,11 @@ struct StudyResults {
   ProfileResults profile;  // at the study's profile placement
   std::optional<Placement> placement;
   std::optional<ProfileResults> best_profile;  // at the best placement, when there is one
+  // With an environment or constraints (issue 15): the same as the seeds
+  // posed them, joint limits only, for the report's side-by-side views.
+  std::optional<FeasibilityMaps> maps_as_posed;
+  std::optional<Placement> placement_as_posed;
+  std::optional<ProfileResults> best_profile_as_posed;
   // Wall time of each stage, seconds.
   double maps_s = 0, profile_s = 0, placement_s = 0;
 };

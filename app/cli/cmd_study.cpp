@@ -1,5 +1,7 @@
 // swivel study: runs a path study and writes its CSV tables and summary.json.
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <iostream>
 #include <sstream>
 
@@ -12,6 +14,8 @@
 #include "analysis/core/input_error.hpp"
 #include "analysis/io/study_export.hpp"
 #include "analysis/core/one_line.hpp"
+#include "analysis/metrics/manipulability.hpp"
+#include "meshes/collision/study_environment.hpp"
 
 namespace swivel::cli {
 namespace {
@@ -64,16 +68,26 @@ std::string profile_csv(const Study& st, const ProfileResults& r) {
   return os.str();
 }
 
+// With an environment the plan's tables end with the clearance of each
+// state and the pair that sets it.
 std::string plan_csv(const Study& st, const Path& path, const Plan& plan) {
   std::ostringstream os;
   os << "point,s_m,gc,psi_deg,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,q7_deg," << metric_name(st.metric)
-     << ",speed_ratio,limiting_joint,speed_binds,at_arc_edge\n";
+     << ",speed_ratio,limiting_joint,speed_binds,at_arc_edge,inverse_condition" << (st.collision ? ",clearance_m,closest_pair" : "")
+     << "\n";
   for (size_t k = 0; k < plan.steps.size(); ++k) {
     const PlanStep& s = plan.steps[k];
     os << k << "," << num(path.s_m[k]) << "," << s.gc << "," << num(st.to_study_psi(s.psi) * kDeg);
     for (int i = 0; i < 7; ++i) os << "," << num(s.q[i] * kDeg);
     os << "," << num(s.metric) << "," << num(s.speed_ratio) << "," << (s.limiting_joint >= 0 ? std::to_string(s.limiting_joint + 1) : "")
-       << "," << (s.speed_binds ? 1 : 0) << "," << (s.at_arc_edge ? 1 : 0) << "\n";
+       << "," << (s.speed_binds ? 1 : 0) << "," << (s.at_arc_edge ? 1 : 0) << ","
+       << num(manipulability(st.robot, s.q).whole.inverse_condition);
+    if (st.collision) {
+      std::string pair;
+      const double d = st.collision->clearance(s.q, &pair);
+      os << "," << (std::isfinite(d) ? num(d) : "") << "," << pair;
+    }
+    os << "\n";
   }
   return os.str();
 }
@@ -93,10 +107,17 @@ std::string placement_csv(const Placement& p) {
 }
 
 nlohmann::json counts(const std::vector<Cell>& map) {
-  int f = 0, o = 0, j = 0;
-  for (Cell c : map) (c == Cell::Feasible ? f : c == Cell::OutsideWorkspace ? o : j)++;
-  return {{"feasible", f}, {"outside_workspace", o}, {"joint_limits", j}};
+  nlohmann::json j{{"feasible", 0}, {"outside_workspace", 0}, {"joint_limits", 0}};
+  for (Cell c : map) {
+    const char* name = cell_name(c);
+    j[name] = j.value(name, 0) + 1;
+  }
+  return j;
 }
+
+// Seed 000's best placement drives the arm toward q2 = 0 / q6 = 0 (issue
+// 15 item 5): below this σ_min/σ_max a plan is flagged near-singular.
+constexpr double kNearSingular = 0.05;
 
 nlohmann::json plan_json(const Study& st, const Plan& p) {
   nlohmann::json j{{"found", p.found}};
@@ -120,6 +141,21 @@ nlohmann::json plan_json(const Study& st, const Plan& p) {
   j["steps_at_arc_edge"] = edges;
   j["first_gc"] = p.steps.front().gc;
   j["first_psi_deg"] = finite(st.to_study_psi(p.steps.front().psi) * kDeg, "psi");
+  double cond = 1;
+  for (const auto& s : p.steps) cond = std::min(cond, manipulability(st.robot, s.q).whole.inverse_condition);
+  j["min_inverse_condition"] = finite(cond, "condition");
+  j["near_singular"] = cond < kNearSingular;
+  if (st.collision) {
+    double d = std::numeric_limits<double>::infinity();
+    std::string closest;
+    for (const auto& s : p.steps) {
+      std::string pair;
+      const double c = st.collision->clearance(s.q, &pair);
+      if (c < d) d = c, closest = pair;
+    }
+    if (std::isfinite(d)) j["min_clearance_m"] = d;
+    j["closest_pair"] = closest;
+  }
   return j;
 }
 
@@ -183,15 +219,30 @@ void add_study_command(CLI::App& app, Action& action) {
   auto dir = std::make_shared<std::string>("study");
   cmd->add_option("file", *file, "study file (default: the shipped seed 000 study)");
   auto exports = std::make_shared<std::string>();
+  auto urdf = std::make_shared<std::string>(), mesh_root = std::make_shared<std::string>();
+  auto posed = std::make_shared<bool>(false);
+  cmd->add_option("--urdf", *urdf, "collide with this URDF's <collision> geometry (default: the built-in model's link shapes)");
+  cmd->add_option("--mesh-root", *mesh_root, "folder for package:// and relative mesh paths of --urdf");
+  cmd->add_flag("--no-environment", *posed, "ignore the study's environment and constraints (the joint limits only, as the seeds posed it)");
   cmd->add_option("-o,--output", *dir, "output directory")->capture_default_str();
   cmd->add_option("--export", *exports,
                   "also write the plan (at the best placement when searched) as trajectory (trajectory.csv), ros "
                   "(trajectory_ros.yaml, trajectory_msgs/JointTrajectory) and/or sunrise (sunrise_frames.csv/.json: "
                   "frames with E1, Status, Turn), comma-separated");
-  cmd->callback([&action, file, dir, exports] {
-    action = [file, dir, exports] {
+  cmd->callback([&action, file, dir, exports, urdf, mesh_root, posed] {
+    action = [file, dir, exports, urdf, mesh_root, posed] {
       const std::vector<std::string> formats = parse_export_formats(*exports);
-      const Study st = load_study(*file);
+      Study st = load_study(*file);
+      if (!mesh_root->empty() && urdf->empty()) throw InputError("--mesh-root: only with --urdf");
+      if (*posed) {
+        if (st.metric.kind == MetricKind::Clearance)
+          throw InputError("--no-environment: the study's metric is clearance, which needs its environment");
+        st.environment_file.clear();
+        st.constraints = {};
+      } else if (!urdf->empty() && st.environment_file.empty()) {
+        throw InputError("--urdf: the study has no environment (allowed: with environment: in the study file)");
+      }
+      st.collision = study_environment(st, *urdf, *mesh_root);
       ProgressBar bar;
       const StudyResults r = run_study(st, [&](const std::string& stage, int d, int t) { bar.update(stage, d, t); },
                                        parallel_from_environment());
@@ -201,6 +252,9 @@ void add_study_command(CLI::App& app, Action& action) {
       write_profile(st, r.profile, *dir, "");
       if (r.best_profile) write_profile(st, *r.best_profile, *dir, "best_");
       if (r.placement) write_file_atomically(*dir + "/placement.csv", placement_csv(*r.placement), "--output");
+      if (r.maps_as_posed) write_file_atomically(*dir + "/maps_joint_limits_only.csv", maps_csv(st, *r.maps_as_posed), "--output");
+      if (r.placement_as_posed)
+        write_file_atomically(*dir + "/placement_joint_limits_only.csv", placement_csv(*r.placement_as_posed), "--output");
 
       nlohmann::json j;
       j["study"] = st.name;
@@ -210,7 +264,14 @@ void add_study_command(CLI::App& app, Action& action) {
       j["configurations"] = st.configurations;
       j["psi_convention"] = st.psi_shift_rad != 0 ? "seed000 (psi_swivel = psi + 180 deg)" : "swivel";
       j["path_points"] = st.path.poses.size();
-      j["map_codes"] = {{"0", "feasible"}, {"1", "outside workspace"}, {"2", "joint limits"}};
+      j["map_codes"] = {{"0", "feasible"}, {"1", "outside workspace"}, {"2", "joint limits"},
+                        {"3", "collision (every sampled psi within the limits collides at some point)"},
+                        {"4", "constraint (clear, but below constraints.min_condition)"}};
+      if (st.collision) j["environment"] = {{"file", st.environment_file}, {"inline", st.environment_inline}, {"checked", st.collision->describe()}};
+      if (st.constraints.any())
+        j["constraints"] = {{"min_condition", st.constraints.min_condition},
+                            {"limit_margin_deg", st.constraints.limit_margin_rad * kDeg},
+                            {"min_clearance_m", st.constraints.min_clearance_m}};
       nlohmann::json maps = nlohmann::json::array();
       for (size_t k = 0; k < r.maps.psi.size(); ++k)
         maps.push_back({{"psi_deg", finite(st.to_study_psi(r.maps.psi[k]) * kDeg, "psi")}, {"cells", counts(r.maps.at_psi[k])}});
@@ -241,10 +302,24 @@ void add_study_command(CLI::App& app, Action& action) {
         }
         j["placement"] = pj;
       }
+      if (r.maps_as_posed || r.placement_as_posed) {
+        // The seeds' own question (joint limits only), beside the cell's.
+        nlohmann::json a;
+        if (r.maps_as_posed) a["maps"] = {{"some_psi", counts(r.maps_as_posed->some_psi)}, {"constant_psi", counts(r.maps_as_posed->constant_psi)}};
+        if (r.placement_as_posed && r.placement_as_posed->best >= 0) {
+          const Placement& p = *r.placement_as_posed;
+          const auto& b = p.cells[p.best];
+          a["placement_best"] = {{"x_m", p.grid.x(p.best % p.grid.nx)}, {"z_m", p.grid.z(p.best / p.grid.nx)}, {"score", b.score},
+                                 {"mean", b.mean}, {"std", b.stddev}, {"worst", b.worst}, {"gc", b.gc}};
+        }
+        if (r.best_profile_as_posed) a["best_placement_plan"] = plan_json(st, r.best_profile_as_posed->plan);
+        j["joint_limits_only"] = a;
+      }
       j["seconds"] = {{"maps", r.maps_s}, {"profile", r.profile_s}, {"placement", r.placement_s}};
       write_file_atomically(*dir + "/summary.json", j.dump(2) + "\n", "--output");
-      std::printf("study %s: wrote %s/{maps,profile,plan,constant_plan%s}.csv and summary.json\n", st.name.c_str(),
-                  dir->c_str(), r.placement ? ",placement,best_*" : "");
+      std::printf("study %s: wrote %s/{maps,profile,plan,constant_plan%s%s}.csv and summary.json\n", st.name.c_str(),
+                  dir->c_str(), r.placement ? ",placement,best_*" : "", r.maps_as_posed ? ",*_joint_limits_only" : "");
+      if (st.collision) std::printf("  environment: %s\n", st.collision->describe().c_str());
       auto say = [&](const char* what, const ProfileResults& p) {
         std::printf("  %s at x = %.3f m, z = %.3f m: %s\n", what, p.x_m, p.z_m,
                     p.plan.found ? ("mean " + metric_name(st.metric) + " " + num(p.plan.mean) + " " + metric_unit(st.metric)).c_str()

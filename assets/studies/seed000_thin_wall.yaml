@@ -27,6 +27,13 @@
 #                          allow_configuration_change: false, binding_ratio (0.95)
 #   placement              optional: x_m, z_m grids, lambda (score mean - lambda*std),
 #                          resolution_deg (2)
+#   environment            optional: FILE.yaml (relative to this file) or the keys of an
+#                          environment file inline (floor_z_m, padding_m, self_collision,
+#                          allowed_contacts, obstacles; docs/collision.md)
+#   path_obstacles         optional: obstacles that move with the path where the maps and
+#                          the placement search place it elsewhere (the workpiece)
+#   constraints            optional: min_condition (sigma_min/sigma_max of J),
+#                          limit_margin_deg, min_clearance_m
 name: seed000_thin_wall
 description: >-
   Seed 000 §5: a straight path of L_t = 0.35 m along y, centred on y = 0,
@@ -77,3 +84,14 @@ placement:
   z_m: [-0.45, 1.15, 51]
   lambda: 1.0
   resolution_deg: 2.0
+
+# Issue 15: the cell. The robot stands on its table (z = 0); the thin wall
+# stands on the table, its back face at the path (x = 0.5 m), and the
+# support's roller - here the flange, the study has no tool - rests on it.
+# The wall belongs to the workpiece: it moves with the path.
+environment:
+  floor_z_m: 0.0
+  allowed_contacts: [[link_7, wall]]
+  obstacles:
+    - {name: wall, box: {size_m: [0.01, 1.0, 0.8]}, position_m: [0.505, 0, 0.4]}
+path_obstacles: [wall]

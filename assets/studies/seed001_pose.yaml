@@ -45,3 +45,6 @@ planner:
   resolution_deg: 1.0
   objective: sum
   allow_configuration_change: true
+
+# Issue 15: the robot stands on its table (z = 0); self-collision is checked.
+environment: {floor_z_m: 0.0}

@@ -11,6 +11,7 @@ add_library(swivel_collision
   clearance.cpp
   motion_bound.cpp
   free_arcs.cpp
+  study_environment.cpp
 )
-target_link_libraries(swivel_collision PUBLIC swivel_meshes PRIVATE fcl yaml-cpp)
+target_link_libraries(swivel_collision PUBLIC swivel_meshes swivel_studies PRIVATE swivel_io fcl yaml-cpp)
 swivel_export(swivel_collision collision)

@@ -1,0 +1,147 @@
+#include "meshes/collision/study_environment.hpp"
+
+#include <limits>
+#include <sstream>
+
+#include "analysis/core/input_error.hpp"
+#include "analysis/io/yaml_reader.hpp"
+#include "meshes/collision/clearance.hpp"
+#include "meshes/collision/collision_model.hpp"
+#include "meshes/collision/environment.hpp"
+
+namespace swivel {
+
+SceneCollision::SceneCollision(CollisionScene scene, std::vector<std::string> attached)
+    : scene_(std::make_shared<const CollisionScene>(std::move(scene))) {
+  const CollisionScene& sc = *scene_;
+  attached_.assign(sc.parts.size(), false);
+  for (const std::string& name : attached) {
+    int found = -1;
+    for (size_t p = 0; p < sc.parts.size(); ++p)
+      if (sc.parts[p].body < 0 && !sc.parts[p].floor && sc.parts[p].name == name) found = int(p);
+    if (found < 0) throw InputError("path_obstacles: no obstacle '" + name + "' in " + (sc.env.file.empty() ? "the environment" : sc.env.file));
+    attached_[found] = true;
+  }
+  // Body 7 and the tool ride on the flange; body 0 and the environment do
+  // not move at all: for a fixed flange pose these pairs are ψ-invariant.
+  auto still = [&](int part) {
+    const int body = sc.parts[part].body;
+    return body < 0 || body == 0 || body == 7 || body == kToolBody;
+  };
+  for (size_t i = 0; i < sc.pairs.size(); ++i) {
+    const CheckedPair& p = sc.pairs[i];
+    const int ba = sc.parts[p.a].body, bb = sc.parts[p.b].body;
+    const bool flange = ba == 7 || ba == kToolBody || bb == 7 || bb == kToolBody;
+    if (flange && still(p.a) && still(p.b)) flange_pairs_.push_back(i);
+  }
+}
+
+const PartPoses& SceneCollision::poses_for(int part, const PartPoses& poses, PartPoses& moved) const {
+  if (!attached_[part] || shift_.norm() == 0) return poses;
+  moved = poses;
+  for (Pose& b : moved.body) b.p -= shift_;
+  return moved;
+}
+
+bool SceneCollision::pair_hit(size_t i, const PartPoses& poses, PartPoses& moved, double min_distance_m) const {
+  const CollisionScene& sc = *scene_;
+  const CheckedPair& pair = sc.pairs[i];
+  const PartPoses& at = poses_for(pair.b, poses, moved);  // pairs: a is the robot part
+  const double within = std::max(min_distance_m, sc.env.padding_m);
+  if (within > 0) return pair_distance(sc, pair, at, within) <= within;
+  return pair_collides(sc, pair, at);
+}
+
+std::string SceneCollision::pair_name(size_t i) const {
+  return scene_->name(scene_->pairs[i].a) + " - " + scene_->name(scene_->pairs[i].b);
+}
+
+bool SceneCollision::collides(const Joints& q, double min_distance_m, std::string* pair) const {
+  const PartPoses poses = part_poses(*scene_, q);
+  PartPoses moved;
+  for (size_t i = 0; i < scene_->pairs.size(); ++i)
+    if (pair_hit(i, poses, moved, min_distance_m)) {
+      if (pair) *pair = pair_name(i);
+      return true;
+    }
+  return false;
+}
+
+bool SceneCollision::flange_collides(const Joints& q, double min_distance_m) const {
+  if (flange_pairs_.empty()) return false;
+  const PartPoses poses = part_poses(*scene_, q);
+  PartPoses moved;
+  for (size_t i : flange_pairs_)
+    if (pair_hit(i, poses, moved, min_distance_m)) return true;
+  return false;
+}
+
+double SceneCollision::clearance(const Joints& q, std::string* pair) const {
+  const PartPoses poses = part_poses(*scene_, q);
+  PartPoses moved;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < scene_->pairs.size(); ++i) {
+    const double d = pair_distance(*scene_, scene_->pairs[i], poses_for(scene_->pairs[i].b, poses, moved), best);
+    if (d < best) {
+      best = d;
+      if (pair) *pair = pair_name(i);
+    }
+  }
+  return std::max(best, 0.0);  // touching or overlapping: 0
+}
+
+std::shared_ptr<const ArmCollision> SceneCollision::moved_with_path(const Vec3& shift) const {
+  bool any = false;
+  for (bool a : attached_) any = any || a;
+  if (!any) return shared_from_this();
+  auto moved = std::make_shared<SceneCollision>(*this);
+  moved->shift_ = shift;  // relative to where the file puts the obstacles
+  return moved;
+}
+
+std::string SceneCollision::describe() const {
+  return (scene_->env.file.empty() ? std::string("environment") : scene_->env.file) + ", " + scene_->model.source;
+}
+
+std::string inline_environment_text(const std::string& text) {
+  // The block runs from the top-level `environment:` line to the next line
+  // that starts in column 0 with anything but a comment.
+  std::istringstream in(text);
+  std::ostringstream out;
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    const bool top = !line.empty() && line[0] != ' ' && line[0] != '\t' && line[0] != '#';
+    if (top) inside = line.rfind("environment:", 0) == 0;
+    if (inside) {
+      if (top) line.replace(0, 12, std::string(12, ' '));  // the key becomes indentation
+      out << line;
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::shared_ptr<const SceneCollision> study_environment(const Study& st, const std::string& urdf,
+                                                        const std::string& mesh_root) {
+  if (st.environment_file.empty()) return nullptr;
+  Environment env;
+  if (st.environment_inline) {
+    const std::optional<std::string> text = read_input_file(st.file, "study file");
+    if (!text) throw InputError(st.file + ":0: (file): cannot open study file");
+    env = parse_environment(inline_environment_text(*text), st.file);
+  } else {
+    env = read_environment(st.environment_file);
+  }
+  CollisionModel model;
+  if (!urdf.empty()) {
+    UrdfOptions o;
+    o.mesh_root = mesh_root;
+    model = urdf_collision_model(urdf, st.robot, o);
+  } else {
+    model = builtin_collision_model(st.robot);
+  }
+  return std::make_shared<SceneCollision>(make_scene(st.robot, std::move(model), std::move(env)), st.path_obstacles);
+}
+
+}  // namespace swivel
