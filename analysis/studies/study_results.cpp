@@ -59,6 +59,16 @@ ProfileResults profile_at(const Study& st, double x_m, double z_m) {
   return out;
 }
 
+Study as_posed(const Study& st) {
+  Study posed = st;
+  posed.constraints = {};
+  posed.collision = nullptr;
+  posed.environment_file.clear();
+  posed.environment_inline = false;
+  posed.path_obstacles.clear();
+  return posed;
+}
+
 StudyResults run_study(const Study& st, const std::function<void(const std::string&, int, int)>& progress,
                        const ParallelOptions& parallel) {
   StudyResults out;
@@ -79,6 +89,7 @@ StudyResults run_study(const Study& st, const std::function<void(const std::stri
   t0 = std::chrono::steady_clock::now();
   out.profile = profile_at(st, st.profile_x_m, st.profile_z_m);
   out.profile_s = seconds_since(t0);
+  if (st.feasibility().active()) out.profile_as_posed = profile_at(as_posed(st), st.profile_x_m, st.profile_z_m);
 
   if (st.has_placement) {
     t0 = std::chrono::steady_clock::now();
@@ -87,9 +98,7 @@ StudyResults run_study(const Study& st, const std::function<void(const std::stri
     out.best_profile = best_placement_profile(st, *out.placement);
     if (st.feasibility().active()) {
       // Side by side: the placement as the seed posed it (joint limits only).
-      Study posed = st;
-      posed.constraints = {};
-      posed.collision = nullptr;
+      const Study posed = as_posed(st);
       out.placement_as_posed = placement_search(posed, report("placement (joint limits only)"), parallel);
       out.best_profile_as_posed = best_placement_profile(posed, *out.placement_as_posed);
     }

@@ -45,11 +45,15 @@ struct StudyResults {
   // With an environment or constraints (issue 15): the same as the seeds
   // posed them, joint limits only, for the report's side-by-side views.
   std::optional<FeasibilityMaps> maps_as_posed;
+  std::optional<ProfileResults> profile_as_posed;
   std::optional<Placement> placement_as_posed;
   std::optional<ProfileResults> best_profile_as_posed;
   // Wall time of each stage, seconds.
   double maps_s = 0, profile_s = 0, placement_s = 0;
 };
+
+// The study as the seeds posed it: joint limits only (no environment, no constraints).
+Study as_posed(const Study& study);
 
 // `progress(stage, done, total)` reports the long stages ("maps", "placement");
 // `parallel`: their thread count.

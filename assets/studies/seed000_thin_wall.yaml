@@ -95,3 +95,9 @@ environment:
   obstacles:
     - {name: wall, box: {size_m: [0.01, 1.0, 0.8]}, position_m: [0.505, 0, 0.4]}
 path_obstacles: [wall]
+
+# Issue 15 item 5: within the joint limits alone the best placement drives
+# the arm toward q2 = 0 / q6 = 0 (sigma_min/sigma_max 0.019), where k_xx grows
+# without bound; a support needs a well-conditioned arm.
+constraints:
+  min_condition: 0.05

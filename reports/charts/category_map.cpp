@@ -16,6 +16,13 @@ std::vector<Category> feasibility_categories() {
   };
 }
 
+std::vector<Category> cell_categories() {
+  std::vector<Category> c = feasibility_categories();
+  c.push_back({"collision", {hex(0xd9534f), Hatch::Cross, hex(0x7a1f1c), 4.0}});                // L* 53
+  c.push_back({"below the constraints", {hex(0xf0a04b), Hatch::Dots, hex(0x8a4b0f), 4.0}});    // L* 73
+  return c;
+}
+
 Fill category_fill(int i) {
   // L* ≈ 95, 84, 74, 63, 52, 41, 29, 18: steps of about 11, tinted green.
   static const std::array<std::uint32_t, 8> colors = {0xe5f5e0, 0xb6dcc0, 0x8cc2a3, 0x66a58a,

@@ -35,6 +35,9 @@ struct CategoryMap {
 // (0 feasible, 1 outside workspace, 2 joint limits). In grey they read as
 // light, dark and mid grey, and the joint-limit class is also hatched.
 std::vector<Category> feasibility_categories();
+// The same three, then issue 15's two (analysis' Cell 3 and 4): collision
+// (red, cross-hatched) and constraint (orange, dotted).
+std::vector<Category> cell_categories();
 
 // The i-th category of a longer classification: lightness steps of 11 L*
 // from light to dark, every other one hatched (cycles after 8).

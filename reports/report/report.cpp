@@ -1,6 +1,8 @@
 // The report driver: loads and runs the studies, analyses the pose,
 // renders, then lays out and writes the PDF.
 #include "reports/report/report.hpp"
+
+#include "meshes/collision/study_environment.hpp"
 #include "analysis/io/study_file.hpp"
 
 #include <chrono>
@@ -117,7 +119,10 @@ ReportInfo write_report(const std::string& pdf_path, const ReportOptions& option
   // Load every study first: a bad file stops the report before any work.
   std::vector<StudyRun> runs;
   runs.reserve(options.studies.size());
-  for (const auto& spec : options.studies) runs.push_back({load_study(spec), {}});
+  for (const auto& spec : options.studies) {
+    runs.push_back({load_study(spec), {}});
+    runs.back().study.collision = study_environment(runs.back().study);  // issue 15: the study's cell, if any
+  }
   // The pose analysis: the last study that allows all eight configurations, else the last.
   const StudyRun* pose_run = &runs.back();
   for (const auto& r : runs)

@@ -47,7 +47,15 @@ std::string metric_text(const Metric& m, double v) {
 
 void seed000_findings(const StudyRun& run, std::vector<Finding>& out) {
   const Study& st = run.study;
-  const FeasibilityMaps& maps = run.results.maps;
+  // The seeds' claims as the seeds posed them: joint limits only, also
+  // where the study adds a cell or constraints (the maps with them are in
+  // the study's section).
+  const StudyResults& res = run.results;
+  const FeasibilityMaps& maps = res.maps_as_posed ? *res.maps_as_posed : res.maps;
+  const ProfileResults& profile = res.profile_as_posed ? *res.profile_as_posed : res.profile;
+  const ProfileResults* best = res.best_profile_as_posed ? &*res.best_profile_as_posed
+                               : res.best_profile      ? &*res.best_profile
+                                                       : nullptr;
   const int reachable = int(maps.some_psi.size()) - count(maps.some_psi, Cell::OutsideWorkspace);
   for (size_t b = 0; b < maps.band.size(); ++b) {
     const int f = count(maps.band[b], Cell::Feasible);
@@ -86,15 +94,14 @@ void seed000_findings(const StudyRun& run, std::vector<Finding>& out) {
   }
   // The optimal ψ near 180°.
   {
-    const Range own = optimum_range_deg(st, run.results.profile);
-    const ProfileResults* best = run.results.best_profile ? &*run.results.best_profile : nullptr;
+    const Range own = optimum_range_deg(st, profile);
     const Range at_best = best ? optimum_range_deg(st, *best) : Range{};
     const auto near = [](const Range& r) { return r.n > 0 && r.far_from_180 <= 40; };
     const bool holds = near(own) && (!best || near(at_best));
     std::string txt = "Range of the pointwise optimum ψ along the path (study ψ): at the seed's x = " +
-                      fixed(run.results.profile.x_m, 3) + " m, z = " + fixed(run.results.profile.z_m, 3) + " m " +
+                      fixed(profile.x_m, 3) + " m, z = " + fixed(profile.z_m, 3) + " m " +
                       range_text(own) + " (" + std::to_string(own.n) + " of " +
-                      std::to_string(run.results.profile.path.poses.size()) + " points feasible)";
+                      std::to_string(profile.path.poses.size()) + " points feasible)";
     if (best)
       txt += "; at the best placement x = " + fixed(best->x_m, 3) + " m, z = " + fixed(best->z_m, 3) + " m " +
              range_text(at_best) + " (" + std::to_string(at_best.n) + " of " + std::to_string(best->path.poses.size()) +
@@ -113,7 +120,7 @@ void seed000_findings(const StudyRun& run, std::vector<Finding>& out) {
   }
   // x = 0.5, z = 0.3 feasible for every ψ.
   {
-    const ProfileResults& pr = run.results.profile;
+    const ProfileResults& pr = profile;
     const Robot& robot = st.robot;
     int feasible = 0, full = 0;
     for (size_t k = 0; k < pr.optimum.size(); ++k) feasible += pr.optimum[k].feasible;
@@ -184,12 +191,38 @@ void plan_finding(const StudyRun& run, std::vector<Finding>& out) {
                  holds ? Verdict::Holds : Verdict::DoesNotHold, txt});
 }
 
+
+// Where a study adds a cell or constraints, the numbers the seeds' claims
+// rest on, both ways: the findings above are computed as the seeds posed
+// them (joint limits only).
+void cell_findings(const StudyRun& run, std::vector<Finding>& out) {
+  const StudyResults& r = run.results;
+  if (!r.maps_as_posed) return;
+  const Study& st = run.study;
+  std::string txt = "Paths placed with some ψ per point: " + std::to_string(count(r.maps_as_posed->some_psi, Cell::Feasible)) +
+                    " cells within the joint limits, " + std::to_string(count(r.maps.some_psi, Cell::Feasible)) +
+                    " with the cell (" + std::to_string(count(r.maps.some_psi, Cell::Collision)) + " collide, " +
+                    std::to_string(count(r.maps.some_psi, Cell::Constraint)) + " fail the constraints); one constant ψ: " +
+                    std::to_string(count(r.maps_as_posed->constant_psi, Cell::Feasible)) + " and " +
+                    std::to_string(count(r.maps.constant_psi, Cell::Feasible)) + ".";
+  auto where = [&](const std::optional<Placement>& p) {
+    if (!p || p->best < 0) return std::string("none");
+    return "x = " + fixed(p->grid.x(p->best % p->grid.nx), 3) + " m, z = " + fixed(p->grid.z(p->best / p->grid.nx), 3) +
+           " m (score " + metric_text(st.metric, p->cells[size_t(p->best)].score) + ")";
+  };
+  if (r.placement)
+    txt += " Best placement within the joint limits: " + where(r.placement_as_posed) + "; with the cell: " + where(r.placement) + ".";
+  out.push_back({"Cell of " + st.name, "The study's environment and constraints change the seeds' numbers as shown.",
+                 Verdict::Observation, txt});
+}
+
 }  // namespace
 
 std::vector<Finding> compute_findings(const std::vector<StudyRun>& runs, const PoseView& pose) {
   std::vector<Finding> out;
   for (const StudyRun& r : runs)
     if (r.study.name.rfind("seed000", 0) == 0) seed000_findings(r, out);
+  for (const StudyRun& r : runs) cell_findings(r, out);
   // Seed 001: q4 and the eight solutions, at the analysed pose.
   {
     double dev = 0;

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include "analysis/metrics/manipulability.hpp"
 #include "reports/charts/axes.hpp"
 #include "reports/charts/category_map.hpp"
 #include "reports/report/report_sections.hpp"
@@ -30,16 +32,33 @@ CategoryMap category_map(const Grid& g, const std::vector<Cell>& cells, const st
   m.y = Axis("z", "m");
   m.grid = map_grid(g);
   for (Cell c : cells) m.cells.push_back(int(c));
-  m.categories = feasibility_categories();
+  m.categories = cell_categories();
   m.legend = LegendPlace::None;
   return m;
 }
 
-std::vector<LegendEntry> category_legend() {
+std::vector<LegendEntry> category_legend(const Study& st) {
   std::vector<LegendEntry> e;
-  for (const auto& c : feasibility_categories()) e.push_back(LegendEntry::of_fill(c.label, c.fill));
+  const auto all = cell_categories();
+  // The cell's classes only where the study has a cell or constraints.
+  const size_t shown = st.feasibility().active() ? all.size() : feasibility_categories().size();
+  for (size_t i = 0; i < shown; ++i) e.push_back(LegendEntry::of_fill(all[i].label, all[i].fill));
   return e;
 }
+
+// What the study's states must satisfy beyond the joint limits, in words.
+std::string cell_text(const Study& st) {
+  std::string t;
+  if (st.collision) t = "clear of the cell (" + st.collision->describe() + ")";
+  const Constraints& c = st.constraints;
+  if (c.min_condition > 0) t += (t.empty() ? "" : ", ") + std::string("σmin/σmax ≥ ") + fixed(c.min_condition, 3);
+  if (c.limit_margin_rad > 0) t += (t.empty() ? "" : ", ") + fixed(c.limit_margin_rad * kDeg, 1) + "° inside the joint limits";
+  if (c.min_clearance_m > 0) t += (t.empty() ? "" : ", ") + std::string("clearance ≥ ") + fixed(c.min_clearance_m * 1000, 0) + " mm";
+  return t;
+}
+
+// Below this σmin/σmax a plan is flagged near-singular (issue 15 item 5).
+constexpr double kNearSingular = 0.05;
 
 std::string psi_label(const Study& st, double psi_swivel) { return deg(st.to_study_psi(psi_swivel), 0); }
 
@@ -63,10 +82,34 @@ void add_profile(Document& doc, const StudyRun& run, const ProfileResults& pr, c
                        std::to_string(feasible) + " of " + std::to_string(n) +
                        " path points have a feasible ψ in the allowed configurations. ";
     const std::string u = munit.empty() ? "" : " " + munit;
-    if (pr.plan.found)
+    if (pr.plan.found) {
       text += "The planner's sequence: mean " + mname + " " + fixed(metric_display(m, pr.plan.mean), 3) + u + ", worst " +
               fixed(metric_display(m, pr.plan.worst), 3) + u + ".";
-    else
+      // How close the plan comes to a singularity and to the cell.
+      double cond = 1;
+      size_t at = 0;
+      for (size_t k = 0; k < pr.plan.steps.size(); ++k) {
+        const double c = manipulability(st.robot, pr.plan.steps[k].q).whole.inverse_condition;
+        if (c < cond) cond = c, at = k;
+      }
+      const Joints& qc = pr.plan.steps[at].q;
+      text += " Its smallest σmin/σmax is " + fixed(cond, 3) + " (point " + std::to_string(at) + ", q2 = " +
+              fixed(qc[1] * kDeg, 1) + "°, q4 = " + fixed(qc[3] * kDeg, 1) + "°, q6 = " + fixed(qc[5] * kDeg, 1) + "°)" +
+              (cond < kNearSingular ? ": NEAR-SINGULAR (below " + fixed(kNearSingular, 2) +
+                                          "; a stiffness metric grows without bound there — a constraints: min_condition "
+                                          "keeps the plan away)."
+                                    : ".");
+      if (st.collision) {
+        double d = std::numeric_limits<double>::infinity();
+        std::string closest;
+        for (const auto& step : pr.plan.steps) {
+          std::string pair;
+          const double c = st.collision->clearance(step.q, &pair);
+          if (c < d) d = c, closest = pair;
+        }
+        if (std::isfinite(d)) text += " Its smallest clearance to the cell is " + fixed(d * 1000, 1) + " mm (" + closest + ").";
+      }
+    } else
       text += "No plan: " + pr.plan.why + ".";
     doc.paragraph(text);
   }
@@ -242,7 +285,7 @@ void add_path_section(Document& doc, const StudyRun& run) {
     sm.count = nmaps;
     sm.columns = cols;
     sm.gap_pt = 4;
-    sm.legend = category_legend();
+    sm.legend = category_legend(run.study);
     doc.figure(
         std::min(660.0, rows * cell_h + 30),
         [&run, sm](cairo_t* cr, const Rect& area) {
@@ -259,8 +302,12 @@ void add_path_section(Document& doc, const StudyRun& run) {
         "Feasibility maps for fixed ψ (seed 000 figs. 18–25): the path placed with its first point at every cell "
         "(x, z) in metres of a " + std::to_string(g.nx) + " × " + std::to_string(g.nz) +
             " grid, y unchanged, one configuration and that ψ at every point. Yellow: feasible (every point within "
-            "the joint limits); dark: some point outside the workspace (exact wrist reach); hatched: joint limits. "
-            "The number in each title is the count of feasible cells (of " + std::to_string(reachable) + " reachable).");
+            "the joint limits" + (st.feasibility().active() ? " and " + cell_text(st) : std::string()) +
+            "); dark: some point outside the workspace (exact wrist reach); hatched: joint limits." +
+            (st.feasibility().active() ? " Red, cross-hatched: within the limits but colliding at some point; orange, "
+                                         "dotted: clear but below the constraints."
+                                       : std::string()) +
+            " The number in each title is the count of feasible cells (of " + std::to_string(reachable) + " reachable).");
   }
   {
     std::vector<std::pair<std::string, const std::vector<Cell>*>> ms;
@@ -270,11 +317,17 @@ void add_path_section(Document& doc, const StudyRun& run) {
                     &maps.band[bi]});
     ms.push_back({"some ψ per point: " + std::to_string(count(maps.some_psi, Cell::Feasible)), &maps.some_psi});
     ms.push_back({"one constant ψ: " + std::to_string(count(maps.constant_psi, Cell::Feasible)), &maps.constant_psi});
+    if (r.maps_as_posed) {
+      // Beside them, the same two as the seeds posed them (joint limits only).
+      const FeasibilityMaps& lo = *r.maps_as_posed;
+      ms.push_back({"some ψ, limits only: " + std::to_string(count(lo.some_psi, Cell::Feasible)), &lo.some_psi});
+      ms.push_back({"constant ψ, limits only: " + std::to_string(count(lo.constant_psi, Cell::Feasible)), &lo.constant_psi});
+    }
     SmallMultiples sm;
     sm.count = int(ms.size());
     sm.columns = int(ms.size());
     sm.gap_pt = 6;
-    sm.legend = category_legend();
+    sm.legend = category_legend(run.study);
     const double w = body_rect().w / double(ms.size());
     doc.figure(
         std::min(330.0, (w - 40) / aspect + 80),
@@ -285,8 +338,12 @@ void add_path_section(Document& doc, const StudyRun& run) {
         },
         std::string(maps.band.empty() ? "" : "The band maps: a cell is feasible when every ψ of the band (study ψ) is. ") +
             "'Some ψ': every path point has a feasible ψ, which may change along the path; 'one constant ψ': a "
-            "single ψ is feasible at every point. Axes x and z in metres; titles count the feasible cells (of " +
-            std::to_string(reachable) + " reachable).");
+            "single ψ is feasible at every point." +
+            (r.maps_as_posed ? " Feasible means within the joint limits and " + cell_text(st) +
+                                   ", tested exactly at the arcs' midpoints and on the 1° grid within them; the last two "
+                                   "maps are the joint limits alone, as the seeds pose the question."
+                             : std::string()) +
+            " Axes x and z in metres; titles count the feasible cells (of " + std::to_string(reachable) + " reachable).");
   }
   {
     int disagree = maps.shell_reach_disagreements;
@@ -297,74 +354,109 @@ void add_path_section(Document& doc, const StudyRun& run) {
 
   add_profile(doc, run, r.profile, "the study's placement");
   if (r.placement) {
-    const Placement& p = *r.placement;
     doc.subsection("Best placement");
-    Heatmap h;
-    h.title = "Score mean − λ·std of " + metric_name(st.metric) + " along the plan";
-    h.x = Axis("x", "m");
-    h.y = Axis("z", "m");
-    h.grid = map_grid(p.grid);
-    int planned = 0;
-    for (const auto& c : p.cells) {
-      h.value.push_back(c.planned ? metric_display(st.metric, c.score) : 0.0);
-      h.has_value.push_back(c.planned);
-      planned += c.planned;
-    }
-    h.color = Axis("score", metric_display_unit(st.metric));
-    // A few cells with a huge spread would take the whole colour bar: its
-    // lower end is the 5th percentile of the scores (lower cells at its colour).
-    std::string clipped;
-    {
-      std::vector<double> v;
-      for (size_t c = 0; c < p.cells.size(); ++c)
-        if (p.cells[c].planned) v.push_back(h.value[c]);
-      std::sort(v.begin(), v.end());
-      if (v.size() > 20 && v.front() < v[v.size() / 20] - 0.5 * (v.back() - v[v.size() / 20])) {
-        h.color.min = v[v.size() / 20];
-        int below = 0;
-        for (double x : v) below += x < *h.color.min;
-        clipped = " The colour bar starts at the 5th percentile of the scores (" + fixed(*h.color.min, 0) + " " +
-                  metric_display_unit(st.metric) + "); the " + std::to_string(below) +
-                  " cells below it (down to " + fixed(v.front(), 0) + ") take its lowest colour.";
+    // One heatmap per search: with the cell, and beside it (when the study
+    // has one) the search within the joint limits alone.
+    struct View {
+      Heatmap h;
+      const Placement* p = nullptr;
+      int planned = 0;
+      std::string clipped, best;
+    };
+    auto view = [&](const Placement& p, const std::string& title) {
+      View v;
+      v.p = &p;
+      Heatmap& h = v.h;
+      h.title = title;
+      h.x = Axis("x", "m");
+      h.y = Axis("z", "m");
+      h.grid = map_grid(p.grid);
+      for (const auto& c : p.cells) {
+        h.value.push_back(c.planned ? metric_display(st.metric, c.score) : 0.0);
+        h.has_value.push_back(c.planned);
+        v.planned += c.planned;
       }
-    }
-    h.missing_label = "no plan (unreachable or infeasible)";
-    std::string best = "no cell has a plan";
-    if (p.best >= 0) {
-      const auto& c = p.cells[size_t(p.best)];
-      best = "the best cell (marked) is x = " + fixed(p.grid.x(p.best % p.grid.nx), 3) + " m, z = " +
-             fixed(p.grid.z(p.best / p.grid.nx), 3) + " m, score " + fixed(metric_display(st.metric, c.score), 1) + " " +
-             metric_display_unit(st.metric) + " (mean " + fixed(metric_display(st.metric, c.mean), 1) + ", std " +
-             fixed(metric_display(st.metric, c.stddev), 1) + ")";
-    }
+      h.color = Axis("score", metric_display_unit(st.metric));
+      // A few cells with a huge spread would take the whole colour bar: its
+      // lower end is the 5th percentile of the scores (lower cells at its colour).
+      std::vector<double> vals;
+      for (size_t c = 0; c < p.cells.size(); ++c)
+        if (p.cells[c].planned) vals.push_back(h.value[c]);
+      std::sort(vals.begin(), vals.end());
+      if (vals.size() > 20 && vals.front() < vals[vals.size() / 20] - 0.5 * (vals.back() - vals[vals.size() / 20])) {
+        h.color.min = vals[vals.size() / 20];
+        int below = 0;
+        for (double x : vals) below += x < *h.color.min;
+        v.clipped = " The colour bar of '" + title + "' starts at the 5th percentile of the scores (" + fixed(*h.color.min, 0) +
+                    " " + metric_display_unit(st.metric) + "); the " + std::to_string(below) + " cells below it (down to " +
+                    fixed(vals.front(), 0) + ") take its lowest colour.";
+      }
+      h.missing_label = "no plan (unreachable or infeasible)";
+      v.best = "no cell has a plan";
+      if (p.best >= 0) {
+        const auto& c = p.cells[size_t(p.best)];
+        v.best = "the best cell (marked) is x = " + fixed(p.grid.x(p.best % p.grid.nx), 3) + " m, z = " +
+                 fixed(p.grid.z(p.best / p.grid.nx), 3) + " m, score " + fixed(metric_display(st.metric, c.score), 1) + " " +
+                 metric_display_unit(st.metric) + " (mean " + fixed(metric_display(st.metric, c.mean), 1) + ", std " +
+                 fixed(metric_display(st.metric, c.stddev), 1) + ")";
+      }
+      return v;
+    };
+    std::vector<View> views;
+    const bool both = r.placement_as_posed.has_value();
+    if (both) views.push_back(view(*r.placement_as_posed, "Joint limits only"));
+    views.push_back(view(*r.placement, both ? "With " + std::string(st.collision ? "the cell" : "the constraints") : "Score mean − λ·std of " + metric_name(st.metric) + " along the plan"));
+    const Placement& p = *r.placement;
     const double aspect_p = (p.grid.x1 - p.grid.x0) / std::max(1e-9, p.grid.z1 - p.grid.z0);
+    const double share = both ? 0.5 : 0.6;
     doc.figure(
-        std::min(430.0, (body_rect().w * 0.6) / aspect_p + 70),
-        [h, &p](cairo_t* cr, const Rect& area) {
-          draw_heatmap(cr, h, area);
-          if (p.best < 0) return;
-          const MapFrame f = heatmap_frame(cr, h, area);
-          const double x = f.px(p.grid.x(p.best % p.grid.nx)), y = f.py(p.grid.z(p.best / p.grid.nx));
-          cairo_save(cr);
-          cairo_set_line_width(cr, 1.6);
-          cairo_set_source_rgb(cr, 1, 1, 1);
-          cairo_arc(cr, x, y, 6, 0, 2 * kPi);
-          cairo_stroke(cr);
-          cairo_set_line_width(cr, 0.8);
-          cairo_set_source_rgb(cr, 0, 0, 0);
-          cairo_arc(cr, x, y, 7.3, 0, 2 * kPi);
-          cairo_stroke(cr);
-          cairo_move_to(cr, x - 11, y);
-          cairo_line_to(cr, x - 4, y);
-          cairo_move_to(cr, x + 4, y);
-          cairo_line_to(cr, x + 11, y);
-          cairo_stroke(cr);
-          cairo_restore(cr);
+        std::min(430.0, (body_rect().w * share) / aspect_p + 70),
+        [views](cairo_t* cr, const Rect& area) {
+          const double w = area.w / double(views.size());
+          for (size_t i = 0; i < views.size(); ++i) {
+            const View& v = views[i];
+            const Rect cell{area.x + w * double(i), area.y, w, area.h};
+            draw_heatmap(cr, v.h, cell);
+            const Placement& pl = *v.p;
+            if (pl.best < 0) continue;
+            const MapFrame f = heatmap_frame(cr, v.h, cell);
+            const double x = f.px(pl.grid.x(pl.best % pl.grid.nx)), y = f.py(pl.grid.z(pl.best / pl.grid.nx));
+            cairo_save(cr);
+            cairo_set_line_width(cr, 1.6);
+            cairo_set_source_rgb(cr, 1, 1, 1);
+            cairo_arc(cr, x, y, 6, 0, 2 * kPi);
+            cairo_stroke(cr);
+            cairo_set_line_width(cr, 0.8);
+            cairo_set_source_rgb(cr, 0, 0, 0);
+            cairo_arc(cr, x, y, 7.3, 0, 2 * kPi);
+            cairo_stroke(cr);
+            cairo_move_to(cr, x - 11, y);
+            cairo_line_to(cr, x - 4, y);
+            cairo_move_to(cr, x + 4, y);
+            cairo_line_to(cr, x + 11, y);
+            cairo_stroke(cr);
+            cairo_restore(cr);
+          }
         },
-        "The best placement (seed 000 §7): at every cell (x, z in metres) of a " + std::to_string(p.grid.nx) + " × " +
-            std::to_string(p.grid.nz) + " grid the planner's sequence, scored by mean − " + fixed(p.lambda, 2) +
-            "·std of " + metric_name(st.metric) + " (" + metric_display_unit(st.metric) + ") along it; " +
-            std::to_string(planned) + " of " + std::to_string(p.grid.cells()) + " cells have a plan; " + best + "." + clipped);
+        [&] {
+          std::string c = "The best placement (seed 000 §7): at every cell (x, z in metres) of a " + std::to_string(p.grid.nx) +
+                          " × " + std::to_string(p.grid.nz) + " grid the planner's sequence, scored by mean − " +
+                          fixed(p.lambda, 2) + "·std of " + metric_name(st.metric) + " (" + metric_display_unit(st.metric) +
+                          ") along it. ";
+          for (const View& v : views)
+            c += (both ? v.h.title + ": " : std::string()) + std::to_string(v.planned) + " of " + std::to_string(v.p->grid.cells()) +
+                 " cells have a plan; " + v.best + ". ";
+          if (both) c += "With the cell every state of a plan is " + cell_text(st) + ".";
+          for (const View& v : views) c += v.clipped;
+          return c;
+        }());
+    if (both && r.best_profile_as_posed && r.best_profile_as_posed->plan.found) {
+      const Plan& lp = r.best_profile_as_posed->plan;
+      double cond = 1;
+      for (const auto& step : lp.steps) cond = std::min(cond, manipulability(st.robot, step.q).whole.inverse_condition);
+      doc.paragraph("Within the joint limits alone the best placement's plan reaches σmin/σmax " + fixed(cond, 3) +
+                    (cond < kNearSingular ? " (near-singular)" : "") + "; the plan at the best placement with the cell is below.");
+    }
   }
   if (r.best_profile) add_profile(doc, run, *r.best_profile, "the best placement");
 }

@@ -75,7 +75,7 @@ INSTANTIATE_TEST_SUITE_P(
         StudyError{"  gc: [2, 6]", "  gc: [2, 9]", R"(^s\.yaml:11: configuration\.gc\[1\]: must be an integer in 0\.\.7, got 9$)"},
         StudyError{"  gc: [2, 6]", "  seed000_flags: {shoulder: 1, elbow_position: 0, elbow_orientation: 1, wrist: 1}",
                    R"(configuration\.seed000_flags\.elbow_position: must be 1 or -1, got 0 \(allowed: 1, -1\)$)"},
-        StudyError{"  kind: k_xx", "  kind: torque", R"(^s\.yaml:13: metric\.kind: unknown metric 'torque' \(allowed: k_xx, k_u, yoshikawa, M, c_tot\)$)"},
+        StudyError{"  kind: k_xx", "  kind: torque", R"(^s\.yaml:13: metric\.kind: unknown metric 'torque' \(allowed: k_xx, k_u, yoshikawa, M, c_tot, clearance\)$)"},
         StudyError{"  kind: k_xx", "  kind: k_u\n  direction: [0, 0, 0]", R"(metric\.direction: zero vector)"},
         StudyError{"tool_speed_m_s: 0.05", "tool_speed_m_s: -1", R"(^s\.yaml:14: tool_speed_m_s: must be positive)"},
         StudyError{"  x_m: [0.3, 0.7, 5]", "  x_m: [0.7, 0.3, 5]", R"(map\.x_m: from must be below to)"},

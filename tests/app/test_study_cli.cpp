@@ -78,7 +78,7 @@ TEST(StudyCli, BadStudyFileExitsTwoWithOneLine) {
   const std::string bad_out = test::temp_path("study_bad");
   const auto r = test::run_swivel("study " + file + " -o " + bad_out);
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, file + ":13: metric.kind: unknown metric 'k_zz' (allowed: k_xx, k_u, yoshikawa, M, c_tot)\n");
+  EXPECT_EQ(r.err, file + ":13: metric.kind: unknown metric 'k_zz' (allowed: k_xx, k_u, yoshikawa, M, c_tot, clearance)\n");
   EXPECT_FALSE(std::filesystem::exists(bad_out + "/maps.csv"));
   const auto missing = test::run_swivel("study /nonexistent.yaml");
   EXPECT_EQ(missing.code, 2);
