@@ -17,7 +17,7 @@ namespace {
 
 struct GuiArgs {
   CommonArgs common;
-  std::string study, urdf, mesh_root;
+  std::string study, urdf, mesh_root, environment;
   std::string size = "1600x1000";
   std::string screenshot;
   int frames = 5;
@@ -27,6 +27,7 @@ struct GuiArgs {
   bool psi_given = false;
   int gc = 0;
   std::string overlays = "elbow,arcs,ellipsoid,path,floor";
+  bool overlays_given = false;
   std::string figure = "c_TOT";
   int path_point = -1;
   std::string camera;
@@ -54,6 +55,7 @@ int run_gui(const GuiArgs& a) {
   gui::GuiState s;
   const OverlaySet ov = parse_overlays(a.overlays);
   s.overlays = {ov.elbow, ov.arcs, ov.ellipsoid, ov.stiffness, ov.path, ov.axes, ov.floor};
+  s.overlays.environment = ov.environment || !a.overlays_given;  // with --environment, drawn unless --overlays leaves it out
   bool found = false;
   for (int i = 0; i < static_cast<int>(gui::SweepFigure::Count); ++i) {
     std::string name = gui::figure_name(static_cast<gui::SweepFigure>(i));
@@ -86,7 +88,7 @@ int run_gui(const GuiArgs& a) {
   s.priority = a.priority;
 
   gui::GuiModel m = gui::load_model(a.common.robot, a.study, a.urdf, a.mesh_root, a.common.reference(),
-                                    parallel_from_environment());
+                                    parallel_from_environment(), a.environment);
   // With a study, the target starts at the first point of the path playback
   // follows (unless --position / --rpy say otherwise), not at a default
   // pose away from the path; with a plan, at the plan's (gc, ψ) there too.
@@ -124,6 +126,7 @@ void add_gui_command(CLI::App& app, Action& action) {
       "Examples:\n"
       "  swivel gui\n"
       "  swivel gui --study seed000 --urdf ../shared/robots/iiwa7/iiwa7.urdf\n"
+      "  swivel gui --position 0.45,0.1,0.6 --environment cell.yaml   # collision-aware arcs, live clearance\n"
       "  xvfb-run -a -s \"-screen 0 1600x1000x24\" swivel gui --screenshot gui.png --frames 5\n"
       "  swivel gui --size 1280x720 --benchmark-frames 300   # frame rate and psi update time\n"
       "Mouse in the 3D view: left drag orbits, right (or middle) drag pans, the wheel zooms; R resets the view;\n"
@@ -133,6 +136,10 @@ void add_gui_command(CLI::App& app, Action& action) {
   cmd->add_option("--study", a->study, "study file (or seed000, seed001): path playback along its plan");
   cmd->add_option("--urdf", a->urdf, "draw the link meshes of this URDF (default: the built-in model)");
   cmd->add_option("--mesh-root", a->mesh_root, "folder for package:// and relative mesh paths of --urdf");
+  cmd->add_option("--environment", a->environment,
+                  "collision environment (YAML, docs/collision.md): draws the table and the obstacles, colours the psi "
+                  "bars and the elbow circle by cause (red: joint limit, magenta: collision), shows the live clearance "
+                  "and the closest or colliding pair; with --urdf the arm collides with its <collision> geometry");
   cmd->add_option("--size", a->size, "window size WxH")->capture_default_str();
   cmd->add_option("--screenshot", a->screenshot, "render --frames frames, write the window's pixels to this PNG, exit");
   cmd->add_option("--frames", a->frames, "frames before --screenshot")->capture_default_str();
@@ -142,7 +149,7 @@ void add_gui_command(CLI::App& app, Action& action) {
   cmd->add_option("--rpy", a->rpy, "start: flange roll,pitch,yaw (default 3.14159,0,0)");
   cmd->add_option("--psi", a->psi, "start: swivel angle (rad, or deg with --deg)")->capture_default_str();
   cmd->add_option("--gc", a->gc, "start: configuration 0..7")->capture_default_str();
-  cmd->add_option("--overlays", a->overlays, "start: overlays (as swivel render --overlays)")->capture_default_str();
+  auto* overlays = cmd->add_option("--overlays", a->overlays, "start: overlays (as swivel render --overlays)")->capture_default_str();
   cmd->add_option("--figure", a->figure, "start: the psi-sweep chart's figure (q1..q7, k_xx, k_u, Yoshikawa, c_G, c_M, c_TOT)")
       ->capture_default_str();
   cmd->add_option("--path-point", a->path_point, "start: follow the plan at this path point (with --study)");
@@ -156,8 +163,9 @@ void add_gui_command(CLI::App& app, Action& action) {
   cmd->add_flag("--full-detail", a->full_detail,
                 "start with the 3D view drawing the full link meshes (default: simplified to about a pixel)");
   cmd->add_flag("--no-shadows", a->no_shadows, "start with the 3D view's shadows off (faster under llvmpipe)");
-  cmd->callback([&action, a, cmd] {
+  cmd->callback([&action, a, cmd, overlays] {
     a->psi_given = cmd->count("--psi") > 0;
+    a->overlays_given = overlays->count() > 0;
     action = [a] { return run_gui(*a); };
   });
 }

@@ -14,9 +14,11 @@
 #include "analysis/io/study_file.hpp"
 #include "analysis/studies/shown_profile.hpp"
 #include "app/cli/cli_common.hpp"
+#include "app/cli/collision_args.hpp"
 #include "app/cli/commands.hpp"
 #include "meshes/builtin_iiwa.hpp"
 #include "meshes/robot_visual.hpp"
+#include "render/scene/environment_overlay.hpp"
 #include "render/scene/overlay_assembly.hpp"
 #include "render/scene/renderer.hpp"
 #include "render/scene/scene_builder.hpp"
@@ -32,7 +34,9 @@ struct RenderArgs {
   std::string size = "1280x720";
   std::string camera;
   std::string overlays = "elbow,floor";
+  bool overlays_given = false;  // else environment joins the default with --environment
   std::string urdf, mesh_root;
+  std::string environment;      // collision environment (app/cli/collision_args.hpp; --urdf: its collision geometry too)
   std::string output;
   std::string study;
   int frames = -1;      // -1: not given (one image at --path-point)
@@ -74,14 +78,41 @@ std::string numbered(const std::string& path, int i) {
   return (p.parent_path() / (p.stem().string() + num + p.extension().string())).string();
 }
 
+std::string degrees(const Interval& i) {
+  char b[64];
+  std::snprintf(b, sizeof b, "[%.1f, %.1f] deg", i.lo * 180 / kPi, i.hi * 180 / kPi);
+  return b;
+}
+
 // The overlay data of the arm at q with the analysis' results the
-// requested overlays need (render/scene/overlay_assembly.hpp); notes on
-// stderr for what cannot be drawn.
-OverlayData overlays_at(const Robot& robot, const Joints& q, PsiReference ref, const OverlaySet& ov, bool quiet) {
-  const OverlayData data = assemble_overlays(robot, q, ref, ov);
+// requested overlays need (render/scene/overlay_assembly.hpp), and with a
+// collision scene the environment, the arcs' collided ψ and the obstacles
+// the arm touches (render/scene/environment_overlay.hpp); notes on stderr
+// for what cannot be drawn and the colours' legend.
+OverlayData overlays_at(const Robot& robot, const Joints& q, PsiReference ref, const OverlaySet& ov, bool quiet,
+                        const std::optional<CollisionScene>& scene, const std::optional<EnvironmentOverlay>& env) {
+  OverlayData data = assemble_overlays(robot, q, ref, ov);
   auto note = [quiet](const std::string& what) {
     if (!quiet) std::cerr << "swivel render: note: " << what << "\n";
   };
+  if (scene) {
+    data.environment = env;
+    data.environment->colliding = colliding_obstacles(*scene, q);
+    if (!data.environment->colliding.empty()) {
+      std::string names;
+      for (const auto& n : data.environment->colliding) names += (names.empty() ? "" : ", ") + n;
+      note("the arm at this q collides with " + names + " (drawn magenta)");
+    }
+    if (ov.arcs && !data.arcs.empty()) {
+      const SwivelForms forms = swivel_forms(robot, flange_pose(robot, q), ref);
+      const auto blocked = mark_arc_collisions(data.arcs, *scene, forms);
+      std::string why;
+      for (const BlockedArc& b : blocked.front()) why += "; " + degrees(b.psi) + " " + b.a + " - " + b.b;
+      note("elbow circle of gc " + std::to_string(data.arcs.front().gc) +
+           ": green free, red beyond a joint limit, magenta in collision" +
+           (why.empty() ? std::string(" (none collides)") : why));
+    }
+  }
   if (ov.arcs && data.arcs.empty()) note("--overlays arcs: the arm is stretched (no elbow circle): no arcs drawn");
   if (ov.ellipsoid && !data.manipulability) note("--overlays ellipsoid: no manipulability ellipsoid at this q");
   if (ov.stiffness && !data.compliance) note("--overlays stiffness: no compliance ellipsoid at this q");
@@ -112,7 +143,8 @@ int run_render(const RenderArgs& a) {
   int width = 0, height = 0;
   parse_size(a.size, 16, width, height);
   SceneOptions opt;
-  opt.overlays = parse_overlays(a.overlays);
+  // With --environment and no --overlays, the environment joins the default.
+  opt.overlays = parse_overlays(!a.overlays_given && !a.environment.empty() ? a.overlays + ",environment" : a.overlays);
   opt.camera = parse_camera(a.camera);
   opt.aspect = double(width) / height;
   if (!(a.robot_opacity >= 0.05 && a.robot_opacity <= 1.0))
@@ -144,6 +176,8 @@ int run_render(const RenderArgs& a) {
   std::vector<Joints> qs;
   std::optional<PathOverlay> path;
   std::optional<PathArcsOverlay> path_arcs;
+  std::vector<Pose> path_arcs_poses;  // the path's flange poses, for the circles' collisions
+  PsiReference path_arcs_ref = ref;
   if (study_mode) {
     const Study st = load_study(a.study);
     robot = st.robot;
@@ -164,6 +198,8 @@ int run_render(const RenderArgs& a) {
     }
     if (want_path_arcs) {
       path_arcs = path_arcs_overlay(st, pr, a.arc_circles);
+      path_arcs_poses = pr.path.poses;
+      path_arcs_ref = st.reference;
       // Without --camera: a view the circles face (render/scene/scene_builder.hpp).
       if (a.camera.empty()) opt.camera = path_arcs_camera(*path_arcs, opt.camera);
     }
@@ -195,6 +231,21 @@ int run_render(const RenderArgs& a) {
   if (want_path_arcs && !study_mode)
     std::cerr << "swivel render: note: --overlays path-arcs/plan: the arcs along a path need --study\n";
 
+  // The collision scene (--urdf: its <collision> geometry), before anything is drawn.
+  std::optional<CollisionScene> scene;
+  std::optional<EnvironmentOverlay> env;
+  if (!a.environment.empty()) {
+    CollisionArgs ca;
+    ca.environment = a.environment;
+    ca.urdf = a.urdf;
+    ca.mesh_root = a.mesh_root;
+    scene = ca.scene(robot);
+    env = environment_overlay(scene->env);
+    if (path_arcs) mark_path_collisions(*path_arcs, *scene, path_arcs_poses, path_arcs_ref);
+  }
+  if (opt.overlays.environment && !scene && a.overlays.find("environment") != std::string::npos)
+    std::cerr << "swivel render: note: --overlays environment: an environment needs --environment FILE\n";
+
   RobotVisual visual;
   if (!a.urdf.empty()) {
     UrdfVisualOptions uo;
@@ -207,7 +258,7 @@ int run_render(const RenderArgs& a) {
 
   std::vector<OverlayData> data;
   for (size_t i = 0; i < qs.size(); ++i) {
-    data.push_back(overlays_at(robot, qs[i], ref, opt.overlays, i > 0));
+    data.push_back(overlays_at(robot, qs[i], ref, opt.overlays, i > 0, scene, env));
     data.back().path = path;
     data.back().path_arcs = path_arcs;
   }
@@ -268,8 +319,9 @@ void add_render_command(CLI::App& app, Action& action) {
       "  swivel render --study seed001 --overlays path-arcs,plan,path,floor --path-point -1 -o end.png\n"
       "Overlays: elbow (elbow circle, psi marker, shoulder-elbow-wrist triangle), arcs (feasible psi arcs of the\n"
       "drawn configuration: green feasible, red not), ellipsoid (velocity manipulability), stiffness (compliance\n"
-      "ellipsoid), path (the study's path and target frames), axes (base and flange frames), floor; all = every\n"
-      "one of these; plate (seed 000's thin wall and roller) only by name. With --study, also by name only:\n"
+      "ellipsoid), path (the study's path and target frames), axes (base and flange frames), floor, environment\n"
+      "(with --environment: the table and the obstacles, grey, magenta while the arm touches them; the arcs and\n"
+      "path-arcs then show magenta where psi is within the limits but collides); all = every one of these; plate (seed 000's thin wall and roller) only by name. With --study, also by name only:\n"
       "path-arcs (elbow circles at --arc-circles points along the path: blue where the plan's configuration is\n"
       "within every joint limit, black where not), arc-groups (path-arcs with the infeasible part split: black\n"
       "where an arm joint 1-4 is out, grey where only a wrist joint 5-7 is), plan (the plan's elbow curve, red,\n"
@@ -291,12 +343,16 @@ void add_render_command(CLI::App& app, Action& action) {
   cmd->add_option("--camera", a->camera,
                   "AZ,EL,DIST: azimuth about z from +x and elevation in degrees, distance in m (0: frame the arm); "
                   "default -50,18,0");
-  cmd->add_option("--overlays", a->overlays, "comma-separated overlays, all or none (see below)")->capture_default_str();
+  auto* overlays = cmd->add_option("--overlays", a->overlays, "comma-separated overlays, all or none (see below)")->capture_default_str();
   auto* opacity = cmd->add_option("--robot-opacity", a->robot_opacity,
                                   "opacity of the arm, 0.05..1 (below 1 the overlays inside and behind it show; "
                                   "default 1, 0.4 with plan, plan-optimum or plan-constant)");
   cmd->add_option("--urdf", a->urdf, "draw the link meshes of this URDF (default: the built-in model)");
   cmd->add_option("--mesh-root", a->mesh_root, "folder for package:// and relative mesh paths of --urdf");
+  cmd->add_option("--environment", a->environment,
+                  "collision environment (YAML, docs/collision.md): draws the table and the obstacles "
+                  "(overlay environment, added to the default overlays) and the arcs' collided psi in magenta; "
+                  "with --urdf the arm collides with its <collision> geometry");
   cmd->add_option("--spp", a->spp, "samples per pixel (embree: rays; gl: MSAA)")->capture_default_str();
   cmd->add_option("-o,--output", a->output, "the PNG to write (with --study: FILE_0000.png, FILE_0001.png, ...)");
   cmd->add_option("--study", a->study,
@@ -310,8 +366,9 @@ void add_render_command(CLI::App& app, Action& action) {
   cmd->add_option("--arc-circles", a->arc_circles,
                   "with --study: elbow circles drawn along the path by path-arcs (evenly spaced, ends included)")
       ->capture_default_str();
-  cmd->callback([&action, a, opacity] {
+  cmd->callback([&action, a, opacity, overlays] {
     a->robot_opacity_given = opacity->count() > 0;
+    a->overlays_given = overlays->count() > 0;
     action = [a] { return run_render(*a); };
   });
 }

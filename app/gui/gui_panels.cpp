@@ -16,9 +16,11 @@ namespace {
 
 constexpr ImU32 kFeasible = IM_COL32(33, 158, 77, 255);     // meshes/mesh.hpp palette::feasible
 constexpr ImU32 kInfeasible = IM_COL32(214, 38, 41, 255);   // palette::infeasible
+constexpr ImU32 kCollision = IM_COL32(219, 31, 173, 255);  // render/scene/scene_builder.hpp environment_palette::collision
 constexpr ImU32 kMarker = IM_COL32(20, 20, 20, 255);
 const ImVec4 kGreenText(0.35f, 0.85f, 0.45f, 1.0f);
 const ImVec4 kRedText(1.0f, 0.40f, 0.40f, 1.0f);
+const ImVec4 kCollisionText(1.0f, 0.45f, 0.85f, 1.0f);
 
 // Records the last item's rectangle under `name` (FrameData::widgets).
 void note(FrameData& f, const char* name) {
@@ -28,14 +30,19 @@ void note(FrameData& f, const char* name) {
 
 float x_of_psi(double psi, float x0, float w) { return x0 + static_cast<float>((psi + kPi) / (2 * kPi)) * w; }
 
-// A horizontal band over [-π, π]: red, green where `feasible`, the current ψ marked.
-void arc_band(const IntervalSet& feasible, double psi, float height, bool mark) {
+// A horizontal band over [-π, π]: red (a joint limit), green where
+// `feasible`, magenta where `collided` (within the limits but colliding),
+// the current ψ marked.
+void arc_band(const IntervalSet& feasible, double psi, float height, bool mark, const IntervalSet* collided = nullptr) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 p = ImGui::GetCursorScreenPos();
   const float w = ImGui::GetContentRegionAvail().x;
   dl->AddRectFilled(p, ImVec2(p.x + w, p.y + height), kInfeasible);
   for (const Interval& iv : feasible)
     dl->AddRectFilled(ImVec2(x_of_psi(iv.lo, p.x, w), p.y), ImVec2(x_of_psi(iv.hi, p.x, w), p.y + height), kFeasible);
+  if (collided)
+    for (const Interval& iv : *collided)
+      dl->AddRectFilled(ImVec2(x_of_psi(iv.lo, p.x, w), p.y), ImVec2(x_of_psi(iv.hi, p.x, w), p.y + height), kCollision);
   if (mark) {
     const float x = x_of_psi(psi, p.x, w);
     dl->AddLine(ImVec2(x, p.y - 2), ImVec2(x, p.y + height + 2), kMarker, 2.5f);
@@ -55,6 +62,7 @@ struct Chart {
   const char* x_label = "";
   const char* y_label = "";
   const IntervalSet* feasible = nullptr;      // shaded green/red under the line (x is ψ)
+  const IntervalSet* collided = nullptr;      // shaded magenta over `feasible`: within the limits but colliding
   bool x_degrees = false;                     // ticks every 90° of a ψ axis
 };
 
@@ -71,6 +79,9 @@ void draw_chart(const Chart& c, ImVec2 size) {
       dl->AddRectFilled(ImVec2(X(iv.lo), a.y), ImVec2(X(iv.hi), b.y), IM_COL32(214, 38, 41, 38));
     for (const Interval& iv : *c.feasible)
       dl->AddRectFilled(ImVec2(X(iv.lo), a.y), ImVec2(X(iv.hi), b.y), IM_COL32(33, 158, 77, 45));
+    if (c.collided)
+      for (const Interval& iv : *c.collided)
+        dl->AddRectFilled(ImVec2(X(iv.lo), a.y), ImVec2(X(iv.hi), b.y), IM_COL32(219, 31, 173, 60));
   }
   double lo = INFINITY, hi = -INFINITY;
   const size_t n = c.x && c.y ? std::min(c.x->size(), c.y->size()) : 0;
@@ -234,14 +245,30 @@ void psi_panel(const GuiModel& m, GuiState& s, FrameData& f) {
   typed_angle("psi [deg]", &s.psi, -180, 180, &f, "psi_slider");
   s.psi = wrap_angle(s.psi);
   ImGui::EndDisabled();
-  arc_band(pa.arcs.gc[s.gc].all, s.psi, 12, true);
-  ImGui::TextDisabled("feasible psi of gc %d: %.1f deg of 360", s.gc, measure(pa.arcs.gc[s.gc].all) * 180 / kPi);
-  ImGui::Text("Configuration gc = b2 + 2 b4 + 4 b6 (green: some feasible psi)");
+  const IntervalSet* hit = pa.collisions ? &pa.collided[s.gc] : nullptr;
+  arc_band(pa.arcs.gc[s.gc].all, s.psi, 12, true, hit);
+  if (pa.collisions) {
+    ImGui::TextDisabled("gc %d: %.1f deg of 360 within the limits, %.1f free", s.gc,
+                        measure(pa.arcs.gc[s.gc].all) * 180 / kPi, measure(pa.free[s.gc].free) * 180 / kPi);
+    ImGui::TextColored(kRedText, "red: joint limit");
+    ImGui::SameLine();
+    ImGui::TextColored(kCollisionText, "magenta: collision");
+    ImGui::SameLine();
+    ImGui::TextColored(kGreenText, "green: free");
+    for (const BlockedArc& b : pa.free[s.gc].collisions)
+      ImGui::TextDisabled("  blocked [%.1f, %.1f] deg by %s - %s%s", b.psi.lo * 180 / kPi, b.psi.hi * 180 / kPi,
+                          b.a.c_str(), b.b.c_str(), b.grazing ? " (grazing)" : "");
+  } else {
+    ImGui::TextDisabled("feasible psi of gc %d: %.1f deg of 360", s.gc, measure(pa.arcs.gc[s.gc].all) * 180 / kPi);
+  }
+  ImGui::Text(pa.collisions ? "Configuration gc = b2 + 2 b4 + 4 b6 (green: some free psi)"
+                            : "Configuration gc = b2 + 2 b4 + 4 b6 (green: some feasible psi)");
   for (int g = 0; g < 8; ++g) {
     if (g % 4) ImGui::SameLine();
     char label[32];
-    std::snprintf(label, sizeof label, "%d%s##gc%d", g, pa.feasible_any[g] ? "" : " x", g);
-    const ImVec4 col = pa.feasible_any[g] ? ImVec4(0.13f, 0.55f, 0.28f, 1) : ImVec4(0.55f, 0.16f, 0.16f, 1);
+    const bool any = pa.collisions ? pa.free_any[g] : pa.feasible_any[g];
+    std::snprintf(label, sizeof label, "%d%s##gc%d", g, any ? "" : " x", g);
+    const ImVec4 col = any ? ImVec4(0.13f, 0.55f, 0.28f, 1) : ImVec4(0.55f, 0.16f, 0.16f, 1);
     ImGui::PushStyleColor(ImGuiCol_Button, g == s.gc ? ImVec4(col.x + 0.2f, col.y + 0.2f, col.z + 0.2f, 1) : col);
     ImGui::PushStyleVar(ImGuiStyleVar_FrameBorderSize, g == s.gc ? 2.0f : 0.0f);
     ImGui::BeginDisabled(s.follow_plan && m.profile);
@@ -256,7 +283,7 @@ void psi_panel(const GuiModel& m, GuiState& s, FrameData& f) {
     ImGui::Text("%d", g);
     ImGui::SameLine();
     ImGui::SetCursorPosY(ImGui::GetCursorPosY() + 3);
-    arc_band(pa.arcs.gc[g].all, s.psi, 6, g == s.gc);
+    arc_band(pa.arcs.gc[g].all, s.psi, 6, g == s.gc, pa.collisions ? &pa.collided[g] : nullptr);
   }
 }
 
@@ -273,6 +300,16 @@ void figures_panel(const GuiModel& m, const GuiState& s, const FrameData& f) {
     ImGui::TextColored(kGreenText, "q(psi) within the joint limits%s", lf.singular ? " (singular)" : "");
   else
     ImGui::TextColored(kRedText, "INFEASIBLE: q(psi) leaves the joint limits");
+  if (lf.collision_checked) {  // meshes/collision/clearance.hpp
+    if (lf.colliding)
+      ImGui::TextColored(kCollisionText, "COLLISION: %s - %s (clearance %.4f m)", lf.colliding_a.c_str(),
+                         lf.colliding_b.c_str(), lf.clearance_m);
+    else if (std::isfinite(lf.clearance_m))
+      ImGui::TextColored(kGreenText, "clearance %.4f m: %s - %s closest", lf.clearance_m, lf.closest_a.c_str(),
+                         lf.closest_b.c_str());
+    else
+      ImGui::TextDisabled("clearance: no pair checked");
+  }
   if (ImGui::BeginTable("joints", 2, ImGuiTableFlags_SizingStretchProp)) {
     ImGui::TableSetupColumn("q", ImGuiTableColumnFlags_WidthFixed, 120);
     ImGui::TableSetupColumn("margin to limits", ImGuiTableColumnFlags_WidthStretch);
@@ -318,6 +355,11 @@ void overlay_panel(const GuiModel& m, GuiState& s, FrameData& f) {
   ImGui::SameLine();
   ImGui::Checkbox("floor", &t.floor);
   note(f, "floor");
+  if (m.collision) {
+    ImGui::SameLine();
+    ImGui::Checkbox("environment", &t.environment);
+    note(f, "environment");
+  }
   ImGui::SameLine();
   ImGui::Checkbox("shadows", &s.shadows);
   note(f, "shadows");
@@ -426,7 +468,10 @@ void sweep_chart(const GuiModel&, GuiState& s, const FrameData& f, ImVec2 size) 
       }, nullptr, static_cast<int>(SweepFigure::Count)))
     s.figure = static_cast<SweepFigure>(fi);
   ImGui::SameLine();
-  ImGui::Text("over psi, gc %d (shaded: feasible arcs; orange: current psi)", s.gc);
+  if (pa.collisions)
+    ImGui::Text("over psi, gc %d (shaded: feasible arcs, magenta where the arm collides; orange: current psi)", s.gc);
+  else
+    ImGui::Text("over psi, gc %d (shaded: feasible arcs; orange: current psi)", s.gc);
   if (!pa.reachable) {
     ImGui::TextColored(kRedText, "%s", pa.why.c_str());
     return;
@@ -447,6 +492,7 @@ void sweep_chart(const GuiModel&, GuiState& s, const FrameData& f, ImVec2 size) 
   c.x_label = "psi [deg]";
   c.y_label = is_q ? "rad" : figure_name(s.figure);
   c.feasible = &pa.arcs.gc[s.gc].all;
+  if (pa.collisions) c.collided = &pa.collided[s.gc];
   draw_chart(c, size);
 }
 

@@ -15,6 +15,10 @@
 #include "analysis/linalg/rotation.hpp"
 #include "analysis/metrics/stiffness.hpp"
 #include "meshes/builtin_iiwa.hpp"
+#include "meshes/collision/clearance.hpp"
+#include "meshes/collision/collision_model.hpp"
+#include "meshes/collision/environment.hpp"
+#include "render/scene/environment_overlay.hpp"
 #include "render/scene/overlay_assembly.hpp"
 
 namespace swivel::gui {
@@ -27,8 +31,23 @@ GuiModel make_model(const Robot& robot, RobotVisual visual, PsiReference referen
   return m;
 }
 
+namespace {
+// The path circles' collided ψ (render/scene/environment_overlay.hpp).
+void mark_path_arcs(GuiModel& m) {
+  if (m.collision && m.profile && m.path_arcs_overlay)
+    mark_path_collisions(*m.path_arcs_overlay, *m.collision, m.profile->path.poses, m.reference);
+}
+}  // namespace
+
+void set_collision_scene(GuiModel& m, CollisionScene scene) {
+  m.environment_overlay = environment_overlay(scene.env);
+  m.collision = std::move(scene);
+  mark_path_arcs(m);
+}
+
 GuiModel load_model(const std::string& robot_spec, const std::string& study_spec, const std::string& urdf,
-                    const std::string& mesh_root, PsiReference reference, const ParallelOptions& parallel) {
+                    const std::string& mesh_root, PsiReference reference, const ParallelOptions& parallel,
+                    const std::string& environment) {
   GuiModel m;
   m.reference = reference;
   m.parallel = parallel;
@@ -49,6 +68,19 @@ GuiModel load_model(const std::string& robot_spec, const std::string& study_spec
     if (!mesh_root.empty()) throw InputError("--mesh-root: only with --urdf");
     m.visual = builtin_iiwa_visual(m.robot);
   }
+  if (!environment.empty()) {
+    // As app/cli/collision_args.cpp: the URDF's <collision> geometry with --urdf.
+    Environment env = read_environment(environment);
+    CollisionModel model;
+    if (!urdf.empty()) {
+      UrdfOptions o;
+      o.mesh_root = mesh_root;
+      model = urdf_collision_model(urdf, m.robot, o);
+    } else {
+      model = builtin_collision_model(m.robot);
+    }
+    set_collision_scene(m, make_scene(m.robot, std::move(model), std::move(env)));
+  }
   return m;
 }
 
@@ -68,6 +100,7 @@ void choose_playback_profile(GuiModel& m) {
   m.profile_label = b;
   m.path_overlay = path_overlay(m.profile->path.poses, PathTargets::Spread);
   m.path_arcs_overlay = path_arcs_overlay(st, *m.profile);
+  mark_path_arcs(m);
 }
 
 const char* figure_name(SweepFigure f) {
@@ -150,13 +183,26 @@ PoseAnalysis analyze_pose(const GuiModel& m, const Pose& pose, const Vec3& k_u_d
   opt.priority = priority;
   pa.toward = opt.toward;
   pa.figures = sweep_figures(m.robot, pa.forms, pa.sweep, opt);
+  if (m.collision) {
+    const FreeArcs fa = free_arcs(*m.collision, pa.forms, pa.arcs);
+    pa.collisions = true;
+    for (int gc = 0; gc < 8; ++gc) {
+      pa.free[gc] = fa.gc[gc];
+      pa.collided[gc] = collided_psi(fa.gc[gc]);
+      pa.free_any[gc] = !fa.gc[gc].free.empty();
+    }
+  }
   return pa;
 }
 
 double feasible_start_psi(const GuiModel& m, const GuiState& s) {
   const SwivelForms forms = swivel_forms(m.robot, target_pose(s), m.reference);
   if (forms.reach != Reach::Ok) return s.psi;
-  const IntervalSet arcs = configuration_arcs(m.robot, forms, s.gc).all;
+  IntervalSet arcs = configuration_arcs(m.robot, forms, s.gc).all;
+  if (m.collision && !arcs.empty()) {  // with an environment: a free ψ where there is one
+    IntervalSet free = configuration_free_arcs(*m.collision, forms, arcs, s.gc).free;
+    if (!free.empty()) arcs = std::move(free);
+  }
   if (arcs.empty() || contains(arcs, s.psi)) return s.psi;
   Interval best{0, 0};
   for (const Interval& iv : arcs) {
@@ -224,6 +270,19 @@ PsiAnalysis analyze_psi(const GuiModel& m, const PoseAnalysis& pa, double psi, i
   a.overlays = assemble_overlays(r, ik.q, m.reference, all, pa.forms, gc);
   a.overlays.path = m.path_overlay;
   a.overlays.path_arcs = m.path_arcs_overlay;
+  if (m.collision) {
+    const CollisionScene& cs = *m.collision;
+    f.collision_checked = true;
+    const Clearance c = clearance(cs, ik.q);
+    f.clearance_m = c.distance_m;
+    if (c.pair >= 0) f.closest_a = cs.name(cs.pairs[c.pair].a), f.closest_b = cs.name(cs.pairs[c.pair].b);
+    int hit = -1;
+    f.colliding = in_collision(cs, ik.q, &hit);
+    if (f.colliding && hit >= 0) f.colliding_a = cs.name(cs.pairs[hit].a), f.colliding_b = cs.name(cs.pairs[hit].b);
+    a.overlays.environment = m.environment_overlay;
+    a.overlays.environment->colliding = colliding_obstacles(cs, ik.q);
+    for (ArcBand& band : a.overlays.arcs) band.collided = pa.collided[band.gc];
+  }
   return a;
 }
 
@@ -246,6 +305,7 @@ SceneOptions scene_options(const GuiModel& m, const GuiState& s, double aspect) 
   opt.overlays.path = t.path && m.profile.has_value();
   opt.overlays.axes = t.axes;
   opt.overlays.floor = t.floor;
+  opt.overlays.environment = t.environment && m.collision.has_value();
   opt.overlays.path_arcs = opt.overlays.plan = t.path_arcs && m.profile.has_value();
   opt.aspect = aspect;
   opt.camera.azimuth_deg = s.view.azimuth_deg;
@@ -257,7 +317,7 @@ SceneOptions scene_options(const GuiModel& m, const GuiState& s, double aspect) 
 
 Scene state_scene(const GuiModel& m, const GuiState& s, const PsiAnalysis& a, double aspect) {
   SceneOptions opt = scene_options(m, s, aspect);
-  if (!a.figures.within_limits) opt.robot_opacity = 0.45;
+  if (!a.figures.within_limits || a.figures.colliding) opt.robot_opacity = 0.45;
   return build_scene(m.visual, m.robot, a.figures.q, a.overlays, opt);
 }
 

@@ -20,6 +20,7 @@
 #include "analysis/studies/study_results.hpp"
 #include "analysis/redundancy/sweep.hpp"
 #include "analysis/metrics/sweep_figures.hpp"
+#include "meshes/collision/free_arcs.hpp"
 #include "meshes/robot_visual.hpp"
 #include "render/scene/overlay_data.hpp"
 #include "render/scene/scene_builder.hpp"
@@ -44,12 +45,21 @@ struct GuiModel {
   std::optional<PathOverlay> path_overlay;
   std::optional<PathArcsOverlay> path_arcs_overlay;
   ParallelOptions parallel;  // the placement search's and the report's threads
+  // With --environment (meshes/collision/, docs/collision.md): the arm's
+  // collision model (the URDF's <collision> geometry with --urdf, else the
+  // built-in model's link shapes) in that environment, and its meshes.
+  std::optional<CollisionScene> collision;
+  std::optional<EnvironmentOverlay> environment_overlay;
 };
 
 // Loads the robot (or the study's robot), the visual (URDF or built-in) and,
 // with a study, its profile placement and plan (analysis/studies/study_results.hpp).
+// With `environment` (a file, docs/collision.md), also the collision scene.
 GuiModel load_model(const std::string& robot_spec, const std::string& study_spec, const std::string& urdf,
-                    const std::string& mesh_root, PsiReference reference, const ParallelOptions& parallel = {});
+                    const std::string& mesh_root, PsiReference reference, const ParallelOptions& parallel = {},
+                    const std::string& environment = "");
+// Sets m.collision and m.environment_overlay from a scene.
+void set_collision_scene(GuiModel& m, CollisionScene scene);
 // The playback profile of a study: planned_profile()
 // (analysis/studies/shown_profile.hpp): the profile placement's, or the
 // best placement's when that has no plan. Sets m.profile,
@@ -72,6 +82,7 @@ struct OverlayToggles {
   bool path = true;          // the study's path (with a study)
   bool axes = false;         // base and flange frames
   bool floor = true;
+  bool environment = true;   // the collision environment's table and obstacles (with one)
   // With a study: the elbow circles along its path with the plan's arcs and
   // the plan's elbow curve (render/scene/overlay_data.hpp: PathArcsOverlay;
   // docs/path_arcs.md); they stand while playback moves the arm.
@@ -127,7 +138,8 @@ Vec3 unit_direction(const Vec3& u, const Vec3& previous);
 // from the plan step at path_index (clamped). Returns whether it did.
 bool apply_plan_point(const GuiModel& m, GuiState& s);
 
-// The middle of the widest feasible arc of gc (joined across ±π), or `psi`
+// The middle of the widest feasible arc of gc (joined across ±π; with a
+// collision scene the widest free one, where gc has one), or `psi`
 // when gc has none: a start ψ that shows a feasible arm.
 double feasible_start_psi(const GuiModel& m, const GuiState& s);
 
@@ -142,6 +154,13 @@ struct PoseAnalysis {
   PsiSweep sweep;
   std::array<ConfigurationFigures, 8> figures;
   Vec3 toward = Vec3::Zero();  // P_M for M and c_M: default_toward() (analysis/metrics/sweep_figures.hpp), as `swivel sweep`
+  // With a collision scene: per configuration the certified collision-free
+  // arcs and who blocks the rest (meshes/collision/free_arcs.hpp), and
+  // `collided` = limits minus free, the ψ bars' and the circle's magenta.
+  bool collisions = false;
+  std::array<CollisionArcs, 8> free;
+  std::array<IntervalSet, 8> collided;
+  std::array<bool, 8> free_any{};  // configuration has some free ψ
 };
 PoseAnalysis analyze_pose(const GuiModel& m, const Pose& pose, const Vec3& k_u_direction, double priority,
                           int sweep_samples = 361);
@@ -161,6 +180,14 @@ struct LiveFigures {
   double yoshikawa = 0;
   double condition = 0;      // σ_max / σ_min of the 6×7 J (infinity at a singularity)
   double c_g = 0, c_m = 0, c_tot = 0;
+  // With a collision scene (meshes/collision/clearance.hpp): the smallest
+  // distance over the checked pairs and that pair; whether some pair is
+  // within padding, and the first such pair.
+  bool collision_checked = false;
+  double clearance_m = 0;
+  std::string closest_a, closest_b;
+  bool colliding = false;
+  std::string colliding_a, colliding_b;
 };
 struct PsiAnalysis {
   double psi = 0;

@@ -16,7 +16,8 @@ PsiKey psi_key(const GuiState& s) { return {s.psi, s.gc}; }
 
 bool SceneKey::operator==(const SceneKey& o) const {
   const auto t = [](const OverlayToggles& a) {
-    return std::make_tuple(a.elbow, a.arcs, a.manipulability, a.compliance, a.path, a.axes, a.floor, a.path_arcs);
+    return std::make_tuple(a.elbow, a.arcs, a.manipulability, a.compliance, a.path, a.axes, a.floor, a.path_arcs,
+                           a.environment);
   };
   return t(overlays) == t(o.overlays) && view.azimuth_deg == o.view.azimuth_deg &&
          view.elevation_deg == o.view.elevation_deg && view.distance_m == o.view.distance_m &&

@@ -5,12 +5,14 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "analysis/kinematics/ik.hpp"
 #include "analysis/redundancy/intervals.hpp"
 #include "analysis/kinematics/kinematics.hpp"
 #include "analysis/redundancy/elbow_circle.hpp"
+#include "meshes/mesh.hpp"
 
 namespace swivel {
 
@@ -24,6 +26,10 @@ struct ArcBand {
   Vec3 zero_dir = Vec3::UnitX();  // ψ = 0 of this configuration (its elbow sign's reference arm)
   int gc = 0;
   bool drawn_configuration = true;  // on the circle; others ride on rings just outside it
+  // ψ within the joint limits but in collision with the environment or the
+  // arm itself (a subset of `feasible`; render/scene/environment_overlay.hpp):
+  // drawn in the collision colour instead of green. Empty without an environment.
+  IntervalSet collided;
 };
 
 // An ellipsoid {centre + axes·u : |u| = 1}; columns of `axes` are the
@@ -62,6 +68,9 @@ struct PathCircle {
   // ψ with every joint within its limits, with joints 1–4 (the arm group),
   // with joints 5–7 (the wrist group): seed 001 figs. 3.7–3.9.
   IntervalSet feasible, arm, wrist;
+  // ψ of `feasible` where the arm collides (environment_overlay.hpp:
+  // mark_path_collisions); empty without an environment.
+  IntervalSet collided;
 };
 
 struct PathArcsOverlay {
@@ -69,6 +78,23 @@ struct PathArcsOverlay {
   // The elbow E(s) through the path points, as polylines broken where the
   // curve leaves the arcs or changes configuration.
   std::vector<std::vector<Vec3>> plan, optimum, constant;
+};
+
+// The robot's surroundings of a collision environment (meshes/collision/
+// environment.hpp): the table under the robot (the half-space z ≤ floor_z_m,
+// drawn as a slab under what the picture shows) and every obstacle as a
+// mesh in its own frame.
+struct EnvironmentOverlay {
+  struct Solid {
+    std::string name;
+    MeshPtr mesh;  // in the obstacle's frame
+    Pose pose;     // obstacle frame → base frame
+  };
+  std::optional<double> floor_z_m;
+  std::vector<Solid> obstacles;
+  // Obstacles (or "floor") in collision with the arm at the drawn q: drawn
+  // in the collision colour.
+  std::vector<std::string> colliding;
 };
 
 struct OverlayData {
@@ -81,6 +107,7 @@ struct OverlayData {
   std::optional<PathOverlay> path;
   std::optional<PlateOverlay> plate;
   std::optional<PathArcsOverlay> path_arcs;
+  std::optional<EnvironmentOverlay> environment;
 };
 
 // Fills the elbow circle (from S, W and the link lengths; ψ = 0 from the

@@ -83,13 +83,19 @@ void add_elbow_overlays(Scene& s, const OverlayData& o, const SceneOptions& opt)
       const double radius = band.drawn_configuration ? c.radius_m : c.radius_m + 0.022 * (++ring);
       const double r_ok = band.drawn_configuration ? 1.9 * tube : 1.3 * tube;
       const double r_bad = band.drawn_configuration ? 1.1 * tube : 0.8 * tube;
-      TriangleMesh ok, bad;
+      TriangleMesh ok, bad, hit;
       const IntervalSet feasible = normalized(band.feasible);
-      for (auto [lo, hi] : circle_arcs(feasible))
+      // Within the limits: green where free, magenta where the arm collides.
+      const IntervalSet collided = normalized(intersect(feasible, normalized(band.collided)));
+      const IntervalSet free = collided.empty() ? feasible : normalized(intersect(feasible, complement(collided)));
+      for (auto [lo, hi] : circle_arcs(free))
         ok.append(torus_arc(c.centre, c.normal, band.zero_dir, radius, r_ok, lo, hi, 14, true));
+      for (auto [lo, hi] : circle_arcs(collided))
+        hit.append(torus_arc(c.centre, c.normal, band.zero_dir, radius, r_ok, lo, hi, 14, false));
       for (auto [lo, hi] : circle_arcs(complement(feasible)))
         bad.append(torus_arc(c.centre, c.normal, band.zero_dir, radius, r_bad, lo, hi, 12, false));
       add(s, std::move(ok), overlay_material(palette::feasible));
+      add(s, std::move(hit), overlay_material(environment_palette::collision));
       add(s, std::move(bad), overlay_material(palette::infeasible));
     }
   }
@@ -103,12 +109,17 @@ void add_path_arcs(Scene& s, const PathArcsOverlay& p, const OverlaySet& ov) {
   // neighbouring circles it must not vanish inside them.
   const double thin = 0.0018, thick = 0.0034;
   if (ov.path_arcs) {
-    TriangleMesh ok, bad, wrist;
+    TriangleMesh ok, bad, wrist, hit;
     for (const PathCircle& pc : p.circles) {
       const ElbowCircle& c = pc.circle;
       const IntervalSet feasible = normalized(pc.feasible);
-      for (auto [lo, hi] : circle_arcs(feasible))
+      // Within the limits: blue where free, magenta where the arm collides.
+      const IntervalSet collided = normalized(intersect(feasible, normalized(pc.collided)));
+      const IntervalSet free = collided.empty() ? feasible : normalized(intersect(feasible, complement(collided)));
+      for (auto [lo, hi] : circle_arcs(free))
         ok.append(torus_arc(c.centre, c.normal, c.zero_dir, c.radius_m, thick, lo, hi, 12, true));
+      for (auto [lo, hi] : circle_arcs(collided))
+        hit.append(torus_arc(c.centre, c.normal, c.zero_dir, c.radius_m, thick, lo, hi, 12, false));
       const IntervalSet off = complement(feasible);
       // With groups: where the arm joints 1–4 hold but a wrist joint breaks its limit.
       const IntervalSet wrist_only = ov.arc_groups ? intersect(off, normalized(pc.arm)) : IntervalSet{};
@@ -121,6 +132,7 @@ void add_path_arcs(Scene& s, const PathArcsOverlay& p, const OverlaySet& ov) {
     add(s, std::move(ok), overlay_material(path_arc_palette::feasible));
     add(s, std::move(bad), overlay_material(path_arc_palette::infeasible));
     add(s, std::move(wrist), overlay_material(path_arc_palette::wrist_limited));
+    add(s, std::move(hit), overlay_material(path_arc_palette::collision));
   }
   auto curves = [&](const std::vector<std::vector<Vec3>>& lines, double radius, const Vec3f& color) {
     TriangleMesh m;
@@ -160,11 +172,42 @@ void add_ellipsoid(Scene& s, const EllipsoidOverlay& e, double scale, double aut
   add(s, std::move(rods), overlay_material(0.6f * color));
 }
 
+// The obstacles, translucent neutral grey (magenta while the drawn arm
+// touches them), so that the arm and the arcs behind them stay visible.
+void add_obstacles(Scene& s, const EnvironmentOverlay& e) {
+  for (const EnvironmentOverlay::Solid& o : e.obstacles) {
+    const bool hit = std::find(e.colliding.begin(), e.colliding.end(), o.name) != e.colliding.end();
+    Material m = overlay_material(hit ? environment_palette::collision : environment_palette::obstacle,
+                                  hit ? 0.7f : environment_palette::obstacle_opacity);
+    m.specular = 0.15f;
+    m.shininess = 24.0f;
+    s.instances.push_back({o.mesh, affine(o.pose), m});
+  }
+}
+
+// The table (the half-space z ≤ floor_z_m) as a 4 cm slab under what the
+// picture frames (`frame`: the content's points), 0.15 m beyond it on
+// every side; magenta while the arm touches it.
+void add_table(Scene& s, const EnvironmentOverlay& e, const std::vector<Vec3>& frame) {
+  if (!e.floor_z_m) return;
+  Eigen::Vector2d lo(-0.3, -0.3), hi(0.3, 0.3);  // the robot's base at least
+  for (const Vec3& p : frame) lo = lo.cwiseMin(p.head<2>()), hi = hi.cwiseMax(p.head<2>());
+  const double margin = 0.15, thick = 0.04, z = *e.floor_z_m - 0.002;  // just under the floor grid at floor_z_m
+  Pose centre;
+  centre.p = Vec3(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), z - 0.5 * thick);
+  const Vec3 half(0.5 * (hi.x() - lo.x()) + margin, 0.5 * (hi.y() - lo.y()) + margin, 0.5 * thick);
+  const bool hit = std::find(e.colliding.begin(), e.colliding.end(), "floor") != e.colliding.end();
+  Material m = overlay_material(hit ? environment_palette::collision : environment_palette::table);
+  m.specular = 0.05f;
+  add(s, box(centre, half), m);
+}
+
 }  // namespace
 
 OverlaySet parse_overlays(const std::string& text) {
   static const char* const kAllowed =
-      "elbow, arcs, ellipsoid, stiffness, path, axes, floor, plate, path-arcs, arc-groups, plan, plan-optimum, "
+      "elbow, arcs, ellipsoid, stiffness, path, axes, floor, environment, plate, path-arcs, arc-groups, plan, "
+      "plan-optimum, "
       "plan-constant, all, none";
   OverlaySet o;
   std::stringstream ss(text);
@@ -173,7 +216,7 @@ OverlaySet parse_overlays(const std::string& text) {
   while (std::getline(ss, w, ',')) {
     any = true;
     if (w == "all") {
-      o.elbow = o.arcs = o.ellipsoid = o.stiffness = o.path = o.axes = o.floor = true;
+      o.elbow = o.arcs = o.ellipsoid = o.stiffness = o.path = o.axes = o.floor = o.environment = true;
     } else if (w == "none") {
       o = OverlaySet{};
     } else if (w == "elbow") o.elbow = true;
@@ -183,6 +226,7 @@ OverlaySet parse_overlays(const std::string& text) {
     else if (w == "path") o.path = true;
     else if (w == "axes") o.axes = true;
     else if (w == "floor") o.floor = true;
+    else if (w == "environment") o.environment = true;
     else if (w == "plate") o.plate = true;
     else if (w == "path-arcs") o.path_arcs = true;
     else if (w == "arc-groups") o.path_arcs = o.arc_groups = true;
@@ -364,7 +408,25 @@ Scene build_scene(const RobotVisual& visual, const Robot& robot, const Joints& q
     for (int k = 0; k < 8; ++k)
       frame.emplace_back((k & 1 ? b.hi : b.lo).x(), (k & 2 ? b.hi : b.lo).y(), (k & 4 ? b.hi : b.lo).z());
   }
+  if (ov.environment && o.environment) {
+    // The camera frames the arm and its overlays with the obstacles' parts
+    // within 0.25 m of them: a wall or a post beside the arm shows, a far
+    // one does not shrink the arm.
+    Bounds near;
+    for (const Vec3& p : frame) near.add(p.cast<float>());
+    near.lo -= Vec3f::Constant(0.25f), near.hi += Vec3f::Constant(0.25f);
+    const size_t first = s.instances.size();
+    add_obstacles(s, *o.environment);
+    for (size_t i = first; i < s.instances.size(); ++i) {
+      Bounds b = s.instances[i].mesh->bounds(s.instances[i].transform);
+      b.lo = b.lo.cwiseMax(near.lo), b.hi = b.hi.cwiseMin(near.hi);
+      if (b.lo.x() > b.hi.x() || b.lo.y() > b.hi.y() || b.lo.z() > b.hi.z()) continue;
+      for (int k = 0; k < 8; ++k)
+        frame.emplace_back((k & 1 ? b.hi : b.lo).x(), (k & 2 ? b.hi : b.lo).y(), (k & 4 ? b.hi : b.lo).z());
+    }
+  }
 
+  if (ov.environment && o.environment) add_table(s, *o.environment, frame);
   if (ov.floor) {
     Material fl;
     fl.color = Vec3f(0.82f, 0.83f, 0.84f);
@@ -375,7 +437,9 @@ Scene build_scene(const RobotVisual& visual, const Robot& robot, const Joints& q
     fl.grid_color = Vec3f(0.64f, 0.66f, 0.69f);
     fl.fade_start_m = 1.0f;
     fl.fade_end_m = 2.4f;
-    add(s, floor_quad(2.5, 0.0), fl);
+    // On the environment's table top when it has one.
+    const double floor_z = ov.environment && o.environment && o.environment->floor_z_m ? *o.environment->floor_z_m : 0.0;
+    add(s, floor_quad(2.5, floor_z), fl);
   }
   s.camera = opt.camera_override ? *opt.camera_override : orbit_camera(frame, opt.camera, opt.aspect);
   s.lights = studio_lights(opt.camera);

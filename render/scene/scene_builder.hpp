@@ -28,9 +28,12 @@ struct OverlaySet {
   bool plan = false;           // the plan's elbow curve through the circles
   bool plan_optimum = false;   // the pointwise optimum's elbow curve
   bool plan_constant = false;  // the best constant ψ's elbow curve
+  // A collision environment (OverlayData::environment): the table and the
+  // obstacles. Part of "all"; without an environment nothing is drawn.
+  bool environment = false;
 };
 
-// "elbow,arcs,ellipsoid,stiffness,path,axes,floor,plate,path-arcs,
+// "elbow,arcs,ellipsoid,stiffness,path,axes,floor,environment,plate,path-arcs,
 // arc-groups,plan,plan-optimum,plan-constant", "all" or "none"; throws
 // InputError "--overlays: ..." naming the allowed words.
 OverlaySet parse_overlays(const std::string& text);
@@ -45,7 +48,20 @@ inline const Vec3f wrist_limited{0.60f, 0.60f, 0.62f};  // with arc-groups: join
 inline const Vec3f plan{0.88f, 0.08f, 0.08f};
 inline const Vec3f optimum{0.56f, 0.24f, 0.82f};
 inline const Vec3f constant{0.10f, 0.60f, 0.30f};
+// Within the joint limits but in collision (environment_overlay.hpp).
+inline const Vec3f collision{0.86f, 0.12f, 0.68f};
 }  // namespace path_arc_palette
+
+// Colours of the collision environment (sRGB): the elbow circle's arcs are
+// green where free, red beyond a joint limit (meshes/mesh.hpp palette) and
+// magenta where the arm collides; obstacles neutral grey, translucent, in
+// magenta while the drawn arm touches them; the table a warm grey slab.
+namespace environment_palette {
+inline const Vec3f collision{0.86f, 0.12f, 0.68f};
+inline const Vec3f obstacle{0.55f, 0.57f, 0.61f};
+constexpr float obstacle_opacity = 0.55f;
+inline const Vec3f table{0.62f, 0.60f, 0.56f};
+}  // namespace environment_palette
 
 struct CameraSpec {
   double azimuth_deg = -50.0;   // about z from +x: where the camera stands

@@ -187,7 +187,9 @@ TEST(OverlayAssembly, PathTargetsSpreadOrAtTheEnds) {
 
 TEST(SceneBuilder, OverlaysParseAndBadWordsAreInputErrors) {
   const OverlaySet all = parse_overlays("all");
-  EXPECT_TRUE(all.elbow && all.arcs && all.ellipsoid && all.stiffness && all.path && all.axes && all.floor);
+  EXPECT_TRUE(all.elbow && all.arcs && all.ellipsoid && all.stiffness && all.path && all.axes && all.floor &&
+              all.environment);
+  EXPECT_TRUE(parse_overlays("environment").environment && !parse_overlays("environment").floor);
   EXPECT_FALSE(all.plate);
   EXPECT_FALSE(all.path_arcs || all.plan || all.plan_optimum || all.plan_constant || all.arc_groups);
   const OverlaySet study = parse_overlays("path-arcs,plan,plan-optimum,plan-constant");
@@ -201,8 +203,8 @@ TEST(SceneBuilder, OverlaysParseAndBadWordsAreInputErrors) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "--overlays: unknown overlay 'clouds' (allowed: elbow, arcs, ellipsoid, stiffness, path, axes, floor, plate, "
-              "path-arcs, arc-groups, plan, plan-optimum, plan-constant, all, none)");
+              "--overlays: unknown overlay 'clouds' (allowed: elbow, arcs, ellipsoid, stiffness, path, axes, floor, "
+              "environment, plate, path-arcs, arc-groups, plan, plan-optimum, plan-constant, all, none)");
   }
 }
 
