@@ -13,6 +13,8 @@
 #include "analysis/metrics/stiffness.hpp"
 #include "app/gui/gui_state.hpp"
 #include "meshes/builtin_iiwa.hpp"
+#include "meshes/collision/clearance.hpp"
+#include "meshes/collision/collision_model.hpp"
 #include "meshes/mesh_simplify.hpp"
 #include "meshes/primitives.hpp"
 
@@ -337,4 +339,64 @@ TEST(GuiState, Seed000PlaybackFollowsTheBestPlacement) {
   const PoseAnalysis pa = analyze_pose(m, target_pose(s), s.k_u_direction, s.priority, 37);
   ASSERT_TRUE(pa.reachable);
   EXPECT_TRUE(analyze_psi(m, pa, s.psi, s.gc, s.k_u_direction, s.priority).figures.within_limits);
+}
+
+// With a collision scene (issue 15): the pose analysis carries each
+// configuration's certified free arcs and collided ψ (limits minus free),
+// the ψ analysis the clearance with its pair and the collision flag, which
+// agree with clearance() / in_collision() at q, and the scene draws the
+// obstacles (the toggle off: not) with the circle's collided ψ set.
+TEST(GuiState, AnEnvironmentColoursArcsByCauseAndGivesTheClearance) {
+  GuiModel m = model();
+  Environment env;
+  env.floor_z_m = 0.0;
+  Obstacle post;
+  post.name = "post";
+  post.shape = Obstacle::Shape::Cylinder;
+  post.radius_m = 0.06;
+  post.length_m = 1.4;
+  post.pose.p = Vec3(0.15, 0.4, 0.7);
+  env.obstacles.push_back(post);
+  set_collision_scene(m, make_scene(m.robot, builtin_collision_model(m.robot), env));
+  GuiState s = start_state();
+  s.position_m = Vec3(0.45, 0.1, 0.6);
+  s.gc = 2;
+  const PoseAnalysis pa = analyze_pose(m, target_pose(s), s.k_u_direction, s.priority, 73);
+  ASSERT_TRUE(pa.reachable && pa.collisions);
+  // `swivel arcs --deg --position 0.45,0.1,0.6 --rpy 180,0,0 --environment`: gc 2 blocked on
+  // [-92.0, -53.6] deg by link_3 - post.
+  ASSERT_EQ(pa.free[2].collisions.size(), 1u);
+  EXPECT_EQ(pa.free[2].collisions[0].b, "post");
+  ASSERT_EQ(pa.collided[2].size(), 1u);
+  EXPECT_NEAR(pa.collided[2][0].lo * 180 / kPi, -92.0, 0.05);
+  EXPECT_NEAR(pa.collided[2][0].hi * 180 / kPi, -53.6, 0.05);
+  EXPECT_TRUE(pa.free_any[2]);
+
+  const double hit = -70 * kPi / 180, clear = 20 * kPi / 180;
+  const PsiAnalysis in = analyze_psi(m, pa, hit, 2, s.k_u_direction, s.priority);
+  EXPECT_TRUE(in.figures.collision_checked);
+  EXPECT_TRUE(in.figures.colliding);
+  EXPECT_EQ(in.figures.colliding_b, "post");
+  EXPECT_EQ(in.figures.clearance_m, 0.0);
+  const PsiAnalysis out = analyze_psi(m, pa, clear, 2, s.k_u_direction, s.priority);
+  EXPECT_FALSE(out.figures.colliding);
+  EXPECT_GT(out.figures.clearance_m, 0.0);
+  EXPECT_EQ(out.figures.clearance_m, clearance(*m.collision, out.figures.q).distance_m);
+  EXPECT_FALSE(out.figures.closest_a.empty());
+  // The circle's band carries the collided ψ, the environment the post in contact.
+  ASSERT_EQ(in.overlays.arcs.size(), 1u);
+  ASSERT_EQ(in.overlays.arcs[0].collided.size(), pa.collided[2].size());
+  EXPECT_EQ(in.overlays.arcs[0].collided[0].lo, pa.collided[2][0].lo);
+  EXPECT_EQ(in.overlays.arcs[0].collided[0].hi, pa.collided[2][0].hi);
+  ASSERT_TRUE(in.overlays.environment.has_value());
+  EXPECT_EQ(in.overlays.environment->colliding, std::vector<std::string>{"post"});
+  EXPECT_TRUE(out.overlays.environment->colliding.empty());
+
+  s.psi = clear;
+  const size_t drawn = state_scene(m, s, out, 1.5).instances.size();
+  s.overlays.environment = false;
+  EXPECT_EQ(state_scene(m, s, out, 1.5).instances.size(), drawn - 2);  // the post and the table
+  // The start ψ of gc 2 is free.
+  s.psi = hit;
+  EXPECT_FALSE(contains(pa.collided[2], feasible_start_psi(m, s)));
 }
