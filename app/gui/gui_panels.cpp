@@ -260,6 +260,7 @@ void psi_panel(const GuiModel& m, GuiState& s, FrameData& f) {
                           b.a.c_str(), b.b.c_str(), b.grazing ? " (grazing)" : "");
   } else {
     ImGui::TextDisabled("feasible psi of gc %d: %.1f deg of 360", s.gc, measure(pa.arcs.gc[s.gc].all) * 180 / kPi);
+    if (m.collision) ImGui::TextColored(kCollisionText, "computing the collision-free arcs of this pose...");
   }
   ImGui::Text(pa.collisions ? "Configuration gc = b2 + 2 b4 + 4 b6 (green: some free psi)"
                             : "Configuration gc = b2 + 2 b4 + 4 b6 (green: some feasible psi)");

@@ -164,8 +164,21 @@ bool apply_plan_point(const GuiModel& m, GuiState& s) {
   return true;
 }
 
+FreeArcs pose_free_arcs(const GuiModel& m, const SwivelForms& forms, const FeasibleArcs& limits) {
+  return free_arcs(*m.collision, forms, limits);
+}
+
+void attach_free_arcs(PoseAnalysis& pa, const FreeArcs& fa) {
+  pa.collisions = true;
+  for (int gc = 0; gc < 8; ++gc) {
+    pa.free[gc] = fa.gc[gc];
+    pa.collided[gc] = collided_psi(fa.gc[gc]);
+    pa.free_any[gc] = !fa.gc[gc].free.empty();
+  }
+}
+
 PoseAnalysis analyze_pose(const GuiModel& m, const Pose& pose, const Vec3& k_u_direction, double priority,
-                          int sweep_samples) {
+                          int sweep_samples, bool with_collisions) {
   PoseAnalysis pa;
   pa.pose = pose;
   pa.forms = swivel_forms(m.robot, pose, m.reference);
@@ -183,15 +196,7 @@ PoseAnalysis analyze_pose(const GuiModel& m, const Pose& pose, const Vec3& k_u_d
   opt.priority = priority;
   pa.toward = opt.toward;
   pa.figures = sweep_figures(m.robot, pa.forms, pa.sweep, opt);
-  if (m.collision) {
-    const FreeArcs fa = free_arcs(*m.collision, pa.forms, pa.arcs);
-    pa.collisions = true;
-    for (int gc = 0; gc < 8; ++gc) {
-      pa.free[gc] = fa.gc[gc];
-      pa.collided[gc] = collided_psi(fa.gc[gc]);
-      pa.free_any[gc] = !fa.gc[gc].free.empty();
-    }
-  }
+  if (m.collision && with_collisions) attach_free_arcs(pa, pose_free_arcs(m, pa.forms, pa.arcs));
   return pa;
 }
 

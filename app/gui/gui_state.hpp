@@ -162,8 +162,15 @@ struct PoseAnalysis {
   std::array<IntervalSet, 8> collided;
   std::array<bool, 8> free_any{};  // configuration has some free ψ
 };
+// With a collision scene and `with_collisions`, also the free arcs
+// (attach_free_arcs(pose_free_arcs(...))): ≈ 1–3 s with the built-in model,
+// so the window computes them beside the frame loop (app/gui/gui_window.cpp).
 PoseAnalysis analyze_pose(const GuiModel& m, const Pose& pose, const Vec3& k_u_direction, double priority,
-                          int sweep_samples = 361);
+                          int sweep_samples = 361, bool with_collisions = true);
+// The certified free arcs of every configuration at a pose (m.collision required).
+FreeArcs pose_free_arcs(const GuiModel& m, const SwivelForms& forms, const FeasibleArcs& limits);
+// Sets pa.collisions, free, collided and free_any from them.
+void attach_free_arcs(PoseAnalysis& pa, const FreeArcs& fa);
 // The ψ-sweep values of one figure for one configuration (0 where undefined).
 std::vector<double> sweep_values(const PoseAnalysis& pa, int gc, SweepFigure f);
 

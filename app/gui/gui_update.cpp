@@ -29,11 +29,11 @@ SceneKey scene_key(const GuiState& s, int view_w, int view_h) {
   return {s.overlays, s.view, view_w, view_h, s.shadows, s.full_detail};
 }
 
-ViewUpdate update_pose(const GuiModel& m, const GuiState& s, ViewCache c) {
+ViewUpdate update_pose(const GuiModel& m, const GuiState& s, ViewCache c, bool with_collisions) {
   ViewUpdate u;
   const PoseKey key = pose_key(s);
   if (!c.pose_key || !(*c.pose_key == key)) {
-    c.pose = analyze_pose(m, key.target, key.k_u_direction, key.priority);
+    c.pose = analyze_pose(m, key.target, key.k_u_direction, key.priority, 361, with_collisions);
     c.pose_key = key;
     c.psi_key.reset();
     c.scene_key.reset();

@@ -65,7 +65,9 @@ struct ViewUpdate {
 
 // The pose analysis of the state (analyze_pose), kept from `previous` when
 // its PoseKey is the same; a new one drops the ψ analysis and the scene.
-ViewUpdate update_pose(const GuiModel& m, const GuiState& s, ViewCache previous);
+// Without `with_collisions` a new pose comes without its free arcs (the
+// window attaches them when its worker has them: attach_free_arcs).
+ViewUpdate update_pose(const GuiModel& m, const GuiState& s, ViewCache previous, bool with_collisions = true);
 // Then, for a reachable pose: the ψ analysis (analyze_psi) when the PsiKey
 // changed or there is none, and the scene (state_scene, at the view's
 // aspect) when either changed or the SceneKey did. `previous` must be

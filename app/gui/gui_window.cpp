@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -139,6 +140,55 @@ void write_text_atomically(const std::string& path, const std::string& text) {
   }
 }
 
+// The free arcs of the latest pose, computed on a thread of their own
+// (app/gui/gui_state.hpp: pose_free_arcs) while the window goes on with the
+// joint-limit arcs; attached to the pose analysis when done, and the ψ
+// analysis redone so that the bars and the circle show them. One job at a
+// time: a pose that changed meanwhile gets the next one. The analysis is
+// read-only on the model's collision scene (FCL queries on shared,
+// unchanging geometry), as the frame's clearance queries are.
+struct CollisionWorker {
+  std::thread thread;
+  std::atomic<bool> done{false};
+  bool running = false;
+  PoseKey key;
+  FreeArcs result;
+  bool failed = false;                 // the last job threw: not retried for that pose
+  std::optional<PoseKey> failed_key;
+
+  void step(const GuiModel& model, ViewCache& cache) {
+    if (running && done) {
+      thread.join();
+      running = false;
+      if (failed) failed_key = key;
+      else if (cache.pose_key && *cache.pose_key == key && cache.pose.reachable && !cache.pose.collisions) {
+        attach_free_arcs(cache.pose, result);
+        cache.psi_key.reset();
+        cache.scene_key.reset();
+      }
+    }
+    if (!running && cache.pose_key && cache.pose.reachable && !cache.pose.collisions &&
+        !(failed_key && *failed_key == *cache.pose_key)) {
+      key = *cache.pose_key;
+      done = false;
+      failed = false;
+      running = true;
+      thread = std::thread([this, &model, forms = cache.pose.forms, arcs = cache.pose.arcs] {
+        try {
+          result = pose_free_arcs(model, forms, arcs);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "swivel gui: collision-free arcs failed: %s\n", e.what());
+          failed = true;
+        }
+        done = true;
+      });
+    }
+  }
+  ~CollisionWorker() {
+    if (thread.joinable()) thread.join();
+  }
+};
+
 }  // namespace
 
 int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) {
@@ -187,11 +237,17 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
     apply_plan_point(model, state);
     int fw = 0, fh = 0;
     glfwGetFramebufferSize(window, &fw, &fh);
-    const PoseAnalysis p0 = analyze_pose(model, target_pose(state), state.k_u_direction, state.priority, 2);
+    const PoseAnalysis p0 = analyze_pose(model, target_pose(state), state.k_u_direction, state.priority, 2, false);
     const Joints q0 = p0.reachable ? joints_at(model.robot, p0.forms, state.psi, state.gc).q : Joints::Zero();
     state.view = framing_view(model.visual, model.robot, q0, double(layout.view_w(fw)) / layout.view_h(fh), state.view);
   }
   ViewCache results;  // the analysis and the scene of the last frame (app/gui/gui_update.hpp)
+  // With an environment the pose's free arcs take seconds (docs/gui.md): a
+  // worker computes them for the latest pose while frames go on (limits
+  // only meanwhile), one at a time; --screenshot and --benchmark-frames
+  // runs compute them in the frame, so that their pictures are complete.
+  const bool collisions_in_frame = !opt.screenshot.empty() || opt.benchmark_frames > 0;
+  CollisionWorker worker;
   FrameData fd;
   fd.gl_description = renderer.description();
 
@@ -248,7 +304,8 @@ int run_window(const GuiModel& model, GuiState state, const WindowOptions& opt) 
     apply_plan_point(model, state);
 
     // State → analysis → scene, each step only when its inputs changed.
-    ViewUpdate up = update_pose(model, state, std::move(results));
+    ViewUpdate up = update_pose(model, state, std::move(results), collisions_in_frame);
+    if (model.collision && !collisions_in_frame) worker.step(model, up.cache);
     const Clock::time_point t_update = Clock::now();
     up = update_psi_scene(model, state, vw, vh, std::move(up.cache));
     const double update_ms = ms_since(t_update);
