@@ -100,6 +100,7 @@ TEST(GuiUpdate, EachInputRecomputesItsStageAndTheOnesAfterIt) {
       {"fov", [](GuiState& s) { s.view.fov_y_deg = 40; }, false, false},
       {"toggle arcs", [](GuiState& s) { s.overlays.arcs = !s.overlays.arcs; }, false, false},
       {"toggle path arcs", [](GuiState& s) { s.overlays.path_arcs = !s.overlays.path_arcs; }, false, false},
+      {"toggle environment", [](GuiState& s) { s.overlays.environment = !s.overlays.environment; }, false, false},
       {"shadows", [](GuiState& s) { s.shadows = !s.shadows; }, false, false},
       {"full detail", [](GuiState& s) { s.full_detail = !s.full_detail; }, false, false},
   };
