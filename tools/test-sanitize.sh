@@ -38,7 +38,8 @@ not_under_asan='^(Install\.ExampleBuildsAgainstTheInstalledPackage|python_.*)$'
 # LSan then sees "<unknown module>" frames only, which no suppression can
 # name (both window runs that end by --screenshot hit it). ASan and UBSan stay on; swivel's own GL code is leak-checked through
 # OSMesa by the render tests, and GuiWindow.AUserClicksThroughEveryPanel passes with LSan on.
-gl_window_leak='^GuiWindow\.(ScreenshotUnderXvfbMatchesTheGolden|StudyStartsAtThePathsFirstPoint)$'
+# EnvironmentCli.GuiScreenshotShowsCollisionsByCause ends its two window runs by --screenshot too.
+gl_window_leak='^(GuiWindow\.(ScreenshotUnderXvfbMatchesTheGolden|StudyStartsAtThePathsFirstPoint)|EnvironmentCli\.GuiScreenshotShowsCollisionsByCause)$'
 cd build-asan
 status=0
 ctest --output-on-failure -j"$jobs" --timeout 1500 -E "$slow_under_asan|$not_under_asan|$gl_window_leak" "$@" || status=1

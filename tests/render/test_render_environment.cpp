@@ -9,6 +9,7 @@
 
 #include "analysis/io/robot_file.hpp"
 #include "meshes/builtin_iiwa.hpp"
+#include "meshes/primitives.hpp"
 #include "meshes/collision/clearance.hpp"
 #include "meshes/collision/collision_model.hpp"
 #include "render/embree/embree_renderer.hpp"
@@ -124,6 +125,17 @@ TEST(EnvironmentOverlay, MeshesEveryObstacleInItsFrameAndTheTable) {
   EXPECT_NEAR(cyl.hi.x(), 0.04, 1e-4);
   EXPECT_NEAR(e.obstacles[2].mesh->bounds().hi.z(), 0.07, 1e-4);
   EXPECT_EQ((e.obstacles[1].pose.p - env.obstacles[1].pose.p).norm(), 0.0);
+  // A mesh obstacle is drawn as read (shared, not copied), at its pose.
+  Environment with_mesh = env;
+  Obstacle fixture = make_obstacle("fixture", Obstacle::Shape::Mesh, Vec3(0.4, 0.2, 0.1));
+  fixture.pose.R = Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix();
+  fixture.mesh = std::make_shared<const TriangleMesh>(sphere(Vec3(0, 0, 0.05), 0.05, 16, 8));
+  with_mesh.obstacles.push_back(fixture);
+  const EnvironmentOverlay em = environment_overlay(with_mesh);
+  ASSERT_EQ(em.obstacles.size(), 4u);
+  EXPECT_EQ(em.obstacles[3].mesh, fixture.mesh);
+  EXPECT_EQ(em.obstacles[3].name, "fixture");
+  EXPECT_TRUE(em.obstacles[3].pose.R.isApprox(fixture.pose.R));
 
   OverlayData o = overlay_from_kinematics(robot(), kPaperQ);
   SceneOptions opt;
@@ -133,6 +145,17 @@ TEST(EnvironmentOverlay, MeshesEveryObstacleInItsFrameAndTheTable) {
   EXPECT_EQ(build_scene(visual(), robot(), kPaperQ, o, opt).instances.size(), plain);  // not asked for
   opt.overlays = parse_overlays("environment");
   EXPECT_EQ(build_scene(visual(), robot(), kPaperQ, o, opt).instances.size(), plain + 4);  // 3 obstacles + table
+  o.environment = em;
+  const Scene sm = build_scene(visual(), robot(), kPaperQ, o, opt);
+  ASSERT_EQ(sm.instances.size(), plain + 5);
+  // The mesh's instance carries the obstacle's pose (mesh frame → base).
+  const Instance& in = sm.instances[plain + 3];
+  EXPECT_EQ(in.mesh, fixture.mesh);
+  EXPECT_TRUE(in.transform.translation().isApprox(Vec3f(0.4f, 0.2f, 0.1f)));
+  EXPECT_LT(in.material.opacity, 1.0f);  // translucent
+  // No floor in the environment: no table.
+  o.environment->floor_z_m.reset();
+  EXPECT_EQ(build_scene(visual(), robot(), kPaperQ, o, opt).instances.size(), plain + 4);
 }
 
 TEST_P(EnvironmentRender, ObstaclesShowGreyAndNothingChangesWithoutTheOverlay) {
