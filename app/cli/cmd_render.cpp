@@ -143,8 +143,8 @@ int run_render(const RenderArgs& a) {
   int width = 0, height = 0;
   parse_size(a.size, 16, width, height);
   SceneOptions opt;
-  // With --environment and no --overlays, the environment joins the default.
-  opt.overlays = parse_overlays(!a.overlays_given && !a.environment.empty() ? a.overlays + ",environment" : a.overlays);
+  // With --environment and no --overlays, the arcs (by cause) and the environment join the default.
+  opt.overlays = parse_overlays(!a.overlays_given && !a.environment.empty() ? a.overlays + ",arcs,environment" : a.overlays);
   opt.camera = parse_camera(a.camera);
   opt.aspect = double(width) / height;
   if (!(a.robot_opacity >= 0.05 && a.robot_opacity <= 1.0))
@@ -354,7 +354,8 @@ void add_render_command(CLI::App& app, Action& action) {
   cmd->add_option("--mesh-root", a->mesh_root, "folder for package:// and relative mesh paths of --urdf");
   cmd->add_option("--environment", a->environment,
                   "collision environment (YAML, docs/collision.md): draws the table and the obstacles "
-                  "(overlay environment, added to the default overlays) and the arcs' collided psi in magenta; "
+                  "(overlay environment; without --overlays the default becomes elbow,arcs,floor,environment) "
+                  "and the arcs' collided psi in magenta; "
                   "with --urdf the arm collides with its <collision> geometry");
   cmd->add_option("--spp", a->spp, "samples per pixel (embree: rays; gl: MSAA)")->capture_default_str();
   cmd->add_option("-o,--output", a->output, "the PNG to write (with --study: FILE_0000.png, FILE_0001.png, ...)");
