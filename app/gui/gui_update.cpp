@@ -16,7 +16,8 @@ PsiKey psi_key(const GuiState& s) { return {s.psi, s.gc}; }
 
 bool SceneKey::operator==(const SceneKey& o) const {
   const auto t = [](const OverlayToggles& a) {
-    return std::make_tuple(a.elbow, a.arcs, a.manipulability, a.compliance, a.path, a.axes, a.floor, a.path_arcs);
+    return std::make_tuple(a.elbow, a.arcs, a.manipulability, a.compliance, a.path, a.axes, a.floor, a.path_arcs,
+                           a.environment);
   };
   return t(overlays) == t(o.overlays) && view.azimuth_deg == o.view.azimuth_deg &&
          view.elevation_deg == o.view.elevation_deg && view.distance_m == o.view.distance_m &&
@@ -28,11 +29,11 @@ SceneKey scene_key(const GuiState& s, int view_w, int view_h) {
   return {s.overlays, s.view, view_w, view_h, s.shadows, s.full_detail};
 }
 
-ViewUpdate update_pose(const GuiModel& m, const GuiState& s, ViewCache c) {
+ViewUpdate update_pose(const GuiModel& m, const GuiState& s, ViewCache c, bool with_collisions) {
   ViewUpdate u;
   const PoseKey key = pose_key(s);
   if (!c.pose_key || !(*c.pose_key == key)) {
-    c.pose = analyze_pose(m, key.target, key.k_u_direction, key.priority);
+    c.pose = analyze_pose(m, key.target, key.k_u_direction, key.priority, 361, with_collisions);
     c.pose_key = key;
     c.psi_key.reset();
     c.scene_key.reset();
