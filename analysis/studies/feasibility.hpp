@@ -32,10 +32,11 @@ class ArmCollision {
   virtual bool flange_collides(const Joints& q, double min_distance_m) const = 0;
   // The smallest distance over the checked pairs, m (+inf when none).
   virtual double clearance(const Joints& q, std::string* pair = nullptr) const = 0;
-  // The same cell with its path-attached obstacles (the workpiece) moved by
-  // `shift`, for a path placed elsewhere (maps, placement); itself when
+  // The same cell with its path-attached obstacles (the workpiece) moved
+  // rigidly by `motion` (x → R x + p, base frame), for a path placed
+  // elsewhere (maps, placement: path_motion() of the two paths); itself when
   // nothing is attached.
-  virtual std::shared_ptr<const ArmCollision> moved_with_path(const Vec3& shift) const = 0;
+  virtual std::shared_ptr<const ArmCollision> moved_with_path(const Pose& motion) const = 0;
   // Where it came from, for outputs ("seed000_thin_wall.yaml, built-in iiwa7 model (10 mm)").
   virtual std::string describe() const = 0;
 };
@@ -60,9 +61,9 @@ struct Feasibility {
   // min_clearance_m as its distance.
   Blocked test(const Robot& robot, const Joints& q, std::string* pair = nullptr) const;
   bool admits(const Robot& robot, const Joints& q) const { return test(robot, q) == Blocked::None; }
-  // For the path moved by `shift` from where the study file gives it.
-  Feasibility placed(const Vec3& shift) const {
-    return {constraints, collision ? collision->moved_with_path(shift) : nullptr};
+  // For the path moved by `motion` from where the study file gives it.
+  Feasibility placed(const Pose& motion) const {
+    return {constraints, collision ? collision->moved_with_path(motion) : nullptr};
   }
 };
 

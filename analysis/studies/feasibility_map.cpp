@@ -53,14 +53,6 @@ struct PlacedStates {
   }
   // Some sampled ψ of `arcs` admitted at point k.
   bool some(size_t k, const IntervalSet& arcs, Blocked& seen) const {
-    if (feasibility.collision) {
-      // The flange body and the tool do not move with ψ: one test for all.
-      const IkSolution s = joints_at(robot, forms[k], 0.5 * (arcs.front().lo + arcs.front().hi), gc);
-      if (feasibility.collision->flange_collides(s.q, feasibility.constraints.min_clearance_m)) {
-        seen = Blocked::Collision;
-        return false;
-      }
-    }
     for (double psi : samples_of(arcs))
       if (test(k, psi, seen) == Blocked::None) return true;
     return false;
@@ -113,7 +105,7 @@ FeasibilityMaps feasibility_maps(const Robot& robot, const Path& path, const std
     const Path placed = placed_at(path, grid.x(i), grid.z(j));
     // The cell's obstacles attached to the path move with it.
     const Feasibility feas =
-        feasibility.active() ? feasibility.placed(placed.poses.front().p - path.poses.front().p) : feasibility;
+        feasibility.active() ? feasibility.placed(path_motion(path, placed)) : feasibility;
     bool shell_out = false, reach_out = false;
     for (const Pose& p : placed.poses) shell_out = shell_out || !inside_sphere_shell(robot, p.p);
     // Per configuration: ∩ over points of the feasible set, and whether
@@ -161,6 +153,25 @@ FeasibilityMaps feasibility_maps(const Robot& robot, const Path& path, const std
     if (!feasibility.active()) return;
     // Within the limits, the states themselves: a verdict of the limits
     // stays, a feasible one may turn into Collision or Constraint.
+    if (feas.collision) {
+      // The flange body and the tool do not move with ψ nor with the
+      // configuration: where they collide at some point, every ψ does.
+      bool flange = false;
+      for (size_t k = 0; k < forms.size() && !flange; ++k) {
+        const IkSolution s = joints_at(robot, forms[k], 0.0, configurations.front());
+        flange = feas.collision->flange_collides(s.q, feas.constraints.min_clearance_m);
+      }
+      if (flange) {
+        auto block = [](Cell& c) {
+          if (c == Cell::Feasible) c = Cell::Collision;
+        };
+        block(m.some_psi[cell]);
+        block(m.constant_psi[cell]);
+        for (auto& map : m.at_psi) block(map[cell]);
+        for (auto& map : m.band) block(map[cell]);
+        return;
+      }
+    }
     auto states = [&](size_t c) { return PlacedStates{robot, feas, forms, configurations[c]}; };
     if (some) {
       Blocked seen = Blocked::None;

@@ -24,6 +24,10 @@ Path waypoint_path(const std::vector<Vec3>& points, const std::vector<Mat3>& rot
   return p;
 }
 
+Pose path_motion(const Path& from, const Path& to) {
+  return compose(to.poses.front(), inverse(from.poses.front()));
+}
+
 Path placed_at(const Path& path, double x_m, double z_m) {
   Path out = path;
   if (path.poses.empty()) return out;

@@ -23,6 +23,9 @@ Path waypoint_path(const std::vector<Vec3>& points, const std::vector<Mat3>& rot
 // The path moved so that its first point lies at (x, ·, z): seed 000 §5.2.3
 // places the path at every cell (x, z) of the map, y unchanged.
 Path placed_at(const Path& path, double x_m, double z_m);
+// The rigid motion that takes path `from` to its placed copy `to` (both
+// from placed_at): x → R x + p with R, p from their first poses.
+Pose path_motion(const Path& from, const Path& to);
 // The general placement of a distributed search (issue 17): the path turned
 // by yaw about the vertical through its first point (positions and
 // orientations: p' = p0 + Rz(yaw)(p - p0), R' = Rz(yaw) R — the robot base

@@ -34,7 +34,7 @@ Placement best_placement(const Robot& robot, const Path& path, const std::vector
       [&](int cell) {
         const Path placed = placed_at(path, grid.x(cell % grid.nx), grid.z(cell / grid.nx));
         const Feasibility f =
-            feasibility.active() ? feasibility.placed(placed.poses.front().p - path.poses.front().p) : feasibility;
+            feasibility.active() ? feasibility.placed(path_motion(path, placed)) : feasibility;
         out.cells[cell] = score_placement(robot, placed, configurations, ref, metric, settings, lambda, f);
       },
       progress, parallel);

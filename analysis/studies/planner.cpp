@@ -161,8 +161,12 @@ void fill_step_details(const Robot& robot, const Path& path, const Lattice& L, c
       s.limiting_joint = v.limiting_joint;
       s.speed_binds = s.speed_ratio >= st.binding_ratio;
     }
-    const auto& row = L.metric[k][slot[k]];
-    s.at_arc_edge = row[(idx[k] + 1) % L.n_psi] == kNone || row[(idx[k] + L.n_psi - 1) % L.n_psi] == kNone;
+    // A neighbour outside the joint-limit lattice (not one a collision or a
+    // constraint removed) makes this an arc edge.
+    const auto beyond_limits = [&](int j) {
+      return L.metric[k][slot[k]][j] == kNone && (L.state.empty() || L.state[k][slot[k]][j] != Lattice::Blocked);
+    };
+    s.at_arc_edge = beyond_limits((idx[k] + 1) % L.n_psi) || beyond_limits((idx[k] + L.n_psi - 1) % L.n_psi);
     plan.steps.push_back(s);
   }
 }

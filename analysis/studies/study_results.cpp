@@ -19,7 +19,7 @@ ProfileResults profile_at(const Study& st, double x_m, double z_m) {
   out.x_m = x_m;
   out.z_m = z_m;
   out.path = placed_at(st.path, x_m, z_m);
-  const Feasibility feasibility = st.feasibility().placed(out.path.poses.front().p - st.path.poses.front().p);
+  const Feasibility feasibility = st.feasibility().placed(path_motion(st.path, out.path));
   out.analysis = analyze_path(robot, out.path, st.configurations, st.reference, st.metric, feasibility);
   if (out.analysis.reachable()) {
     out.optimum = pointwise_optimum(robot, out.analysis, st.metric);

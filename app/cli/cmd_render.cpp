@@ -15,6 +15,7 @@
 #include "analysis/studies/shown_profile.hpp"
 #include "app/cli/cli_common.hpp"
 #include "app/cli/collision_args.hpp"
+#include "meshes/collision/study_environment.hpp"
 #include "app/cli/commands.hpp"
 #include "meshes/builtin_iiwa.hpp"
 #include "meshes/robot_visual.hpp"
@@ -178,10 +179,14 @@ int run_render(const RenderArgs& a) {
   std::optional<PathArcsOverlay> path_arcs;
   std::vector<Pose> path_arcs_poses;  // the path's flange poses, for the circles' collisions
   PsiReference path_arcs_ref = ref;
+  std::shared_ptr<const SceneCollision> study_cell;  // the study's environment, when it has one
+  Pose study_motion;                                  // where the drawn plan's path lies from the file's
   if (study_mode) {
-    const Study st = load_study(a.study);
+    Study st = load_study(a.study);
+    st.collision = study_cell = study_environment(st, a.urdf, a.mesh_root);
     robot = st.robot;
     const ProfileResults pr = planned_profile_or_error(st);
+    study_motion = path_motion(st.path, pr.path);
     const auto& steps = pr.plan.steps;
     const int n = static_cast<int>(steps.size());
     if (sequence) {
@@ -240,6 +245,13 @@ int run_render(const RenderArgs& a) {
     ca.urdf = a.urdf;
     ca.mesh_root = a.mesh_root;
     scene = ca.scene(robot);
+  } else if (study_cell) {
+    // The study's own cell, its path-attached obstacles where the drawn plan's
+    // path lies; drawn unless --overlays says otherwise.
+    scene = study_cell->scene_at(study_motion);
+    if (!a.overlays_given) opt.overlays.environment = true;
+  }
+  if (scene) {
     env = environment_overlay(scene->env);
     if (path_arcs) mark_path_collisions(*path_arcs, *scene, path_arcs_poses, path_arcs_ref);
   }

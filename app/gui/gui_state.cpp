@@ -1,4 +1,6 @@
 #include "app/gui/gui_state.hpp"
+
+#include "meshes/collision/study_environment.hpp"
 #include "analysis/io/study_file.hpp"
 
 #include <algorithm>
@@ -51,8 +53,10 @@ GuiModel load_model(const std::string& robot_spec, const std::string& study_spec
   GuiModel m;
   m.reference = reference;
   m.parallel = parallel;
+  std::shared_ptr<const SceneCollision> cell;  // the study's environment (issue 15), if it has one
   if (!study_spec.empty()) {
     m.study = load_study(study_spec);
+    m.study->collision = cell = study_environment(*m.study, urdf, mesh_root);
     m.study_spec = study_spec;
     m.robot = m.study->robot;
     m.reference = m.study->reference;
@@ -80,6 +84,9 @@ GuiModel load_model(const std::string& robot_spec, const std::string& study_spec
       model = builtin_collision_model(m.robot);
     }
     set_collision_scene(m, make_scene(m.robot, std::move(model), std::move(env)));
+  } else if (cell && m.profile) {
+    // The study's own cell, its path-attached obstacles where the shown plan's path lies.
+    set_collision_scene(m, cell->scene_at(path_motion(m.study->path, m.profile->path)));
   }
   return m;
 }

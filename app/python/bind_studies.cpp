@@ -13,6 +13,7 @@
 #include "analysis/io/study_export.hpp"
 #include "analysis/io/study_file.hpp"
 #include "analysis/studies/study_results.hpp"
+#include "meshes/collision/study_environment.hpp"
 #include "app/python/bindings.hpp"
 #include "app/python/convert.hpp"
 #include "app/python/library_calls.hpp"
@@ -30,11 +31,17 @@ struct PyStudy {
   std::string text;
 };
 
-PyStudy study_from_text(const std::string& text, const std::string& file) { return {parse_study(text, file), text}; }
+// The study with its environment (issue 15), as `swivel study` runs it.
+Study with_cell(Study st) {
+  st.collision = study_environment(st);
+  return st;
+}
+
+PyStudy study_from_text(const std::string& text, const std::string& file) { return {with_cell(parse_study(text, file)), text}; }
 
 PyStudy load_py_study(const std::string& spec) {
   // load_study's resolution and error, then the text it read for pickling.
-  Study st = load_study(spec);
+  Study st = with_cell(load_study(spec));
   std::ifstream in(st.file, std::ios::binary);
   std::ostringstream os;
   os << in.rdbuf();
@@ -317,6 +324,7 @@ void bind_studies(pyb::module_& m) {
               throw InputError(element_name("cells", k) + ": out of range (allowed: " + allowed + ")");
         }
         const Study& st = s.study;
+        const Robot robot = st.limited_robot();
         const PlannerSettings settings = st.placement_planner();
         const ParallelOptions parallel = parallel_options(threads);
         std::vector<PlacementCell> out(static_cast<size_t>(n));
@@ -326,8 +334,10 @@ void bind_studies(pyb::module_& m) {
             const double* c = C.data() + width * k;
             // (x, z): placed_at(path, x, z) exactly as best_placement; (x, y, z, yaw): the general placement.
             const Path placed = width == 2 ? placed_at(st.path, c[0], c[1]) : placed_at(st.path, Vec3(c[0], c[1], c[2]), c[3]);
-            out[k] = score_placement(st.robot, placed, st.configurations, st.reference, st.metric, settings,
-                                     st.placement_lambda);
+            // The study's cell (issue 15): its path-attached obstacles follow the path.
+            const Feasibility f = st.feasibility().placed(path_motion(st.path, placed));
+            out[k] = score_placement(robot, placed, st.configurations, st.reference, st.metric, settings,
+                                     st.placement_lambda, f);
           };
           if (threads == 1) {
             // On this thread alone: dask tasks in several threads of one worker run side by side.

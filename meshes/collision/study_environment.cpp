@@ -37,9 +37,9 @@ SceneCollision::SceneCollision(CollisionScene scene, std::vector<std::string> at
 }
 
 const PartPoses& SceneCollision::poses_for(int part, const PartPoses& poses, PartPoses& moved) const {
-  if (!attached_[part] || shift_.norm() == 0) return poses;
+  if (!attached_[part] || !moved_) return poses;
   moved = poses;
-  for (Pose& b : moved.body) b.p -= shift_;
+  for (Pose& b : moved.body) b = compose(inverse_motion_, b);
   return moved;
 }
 
@@ -90,13 +90,26 @@ double SceneCollision::clearance(const Joints& q, std::string* pair) const {
   return std::max(best, 0.0);  // touching or overlapping: 0
 }
 
-std::shared_ptr<const ArmCollision> SceneCollision::moved_with_path(const Vec3& shift) const {
+std::shared_ptr<const ArmCollision> SceneCollision::moved_with_path(const Pose& motion) const {
   bool any = false;
   for (bool a : attached_) any = any || a;
   if (!any) return shared_from_this();
   auto moved = std::make_shared<SceneCollision>(*this);
-  moved->shift_ = shift;  // relative to where the file puts the obstacles
+  moved->moved_ = true;  // relative to where the file puts the obstacles
+  moved->inverse_motion_ = inverse(motion);
   return moved;
+}
+
+CollisionScene SceneCollision::scene_at(const Pose& motion) const {
+  bool any = false;
+  for (bool a : attached_) any = any || a;
+  if (!any) return *scene_;
+  Environment env = scene_->env;
+  for (size_t p = 0; p < scene_->parts.size(); ++p)
+    if (attached_[p])
+      for (Obstacle& o : env.obstacles)
+        if (o.name == scene_->parts[p].name) o.pose = compose(motion, o.pose);
+  return make_scene(scene_->robot, scene_->model, std::move(env));
 }
 
 std::string SceneCollision::describe() const {

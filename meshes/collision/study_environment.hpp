@@ -22,19 +22,24 @@ class SceneCollision : public ArmCollision, public std::enable_shared_from_this<
   bool collides(const Joints& q, double min_distance_m, std::string* pair = nullptr) const override;
   bool flange_collides(const Joints& q, double min_distance_m) const override;
   double clearance(const Joints& q, std::string* pair = nullptr) const override;
-  std::shared_ptr<const ArmCollision> moved_with_path(const Vec3& shift) const override;
+  std::shared_ptr<const ArmCollision> moved_with_path(const Pose& motion) const override;
   std::string describe() const override;
   const CollisionScene& scene() const { return *scene_; }
+  // The scene rebuilt with the attached obstacles moved by `motion` (for
+  // drawing the cell of a path placed elsewhere); the scene itself without
+  // attached obstacles.
+  CollisionScene scene_at(const Pose& motion) const;
 
  private:
-  // The robot's poses seen by part b: an obstacle moved by `shift` is met
-  // by the robot moved by −shift (distances and contacts are the same).
+  // The robot's poses seen by part b: an obstacle moved by M is met by the
+  // robot moved by M⁻¹ (distances and contacts are the same).
   const PartPoses& poses_for(int part, const PartPoses& poses, PartPoses& moved) const;
   bool pair_hit(size_t i, const PartPoses& poses, PartPoses& moved, double min_distance_m) const;
   std::string pair_name(size_t i) const;
   std::shared_ptr<const CollisionScene> scene_;  // shared by every moved copy
   std::vector<bool> attached_;        // [part]: moves with the path
-  Vec3 shift_ = Vec3::Zero();         // how far the attached obstacles are moved
+  bool moved_ = false;
+  Pose inverse_motion_;               // M⁻¹ of the attached obstacles' motion M
   std::vector<size_t> flange_pairs_;  // pairs of body 7 or the tool with parts that do not move with ψ
 };
 

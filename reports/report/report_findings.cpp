@@ -158,7 +158,7 @@ void seed000_findings(const StudyRun& run, std::vector<Finding>& out) {
 
 void plan_finding(const StudyRun& run, std::vector<Finding>& out) {
   const Study& st = run.study;
-  const ProfileResults& pr = run.shown();
+  const ProfileResults& pr = run.shown_as_posed();
   const Metric& m = st.metric;
   if (!pr.plan.found) {
     out.push_back({"Seed 001 §4.5 (" + st.name + ")", "A sequence within the joint and joint-speed limits exists.",

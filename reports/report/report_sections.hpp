@@ -29,6 +29,13 @@ struct StudyRun {
   // shown_profile() (analysis/studies/shown_profile.hpp), the best placement
   // when there is one with a plan, else the study's own.
   const ProfileResults& shown() const { return shown_profile(results); }
+  // The same as the seeds posed the study (joint limits only), for the
+  // findings on their claims: the shown profile when the study has no cell.
+  const ProfileResults& shown_as_posed() const {
+    if (results.best_profile_as_posed && results.best_profile_as_posed->plan.found) return *results.best_profile_as_posed;
+    if (results.profile_as_posed) return *results.profile_as_posed;
+    return shown();
+  }
 };
 
 // The report's view of the analysis of one flange pose against ψ (seed 001

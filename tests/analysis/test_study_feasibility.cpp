@@ -49,9 +49,9 @@ struct ElbowFloor : ArmCollision {
     const ArmFrames f = fk(robot, q);
     return std::max(0.0, std::min(side * (f.elbow.z() - h), f.flange().p.z() - flange_h));
   }
-  std::shared_ptr<const ArmCollision> moved_with_path(const Vec3& shift) const override {
+  std::shared_ptr<const ArmCollision> moved_with_path(const Pose& motion) const override {
     if (!attached) return std::make_shared<ElbowFloor>(robot, h, flange_h, false);
-    return std::make_shared<ElbowFloor>(robot, h + shift.z(), flange_h, true);
+    return std::make_shared<ElbowFloor>(robot, h + motion.p.z(), flange_h, true);  // a level moved: its height
   }
   std::string describe() const override { return "elbow above " + std::to_string(h); }
 };
@@ -248,7 +248,8 @@ TEST(StudyFeasibility, PathAttachedObstacleMovesWithThePlacement) {
   Feasibility attached, fixed;
   attached.collision = std::make_shared<ElbowFloor>(st.robot, h, -10, true);
   fixed.collision = std::make_shared<ElbowFloor>(st.robot, h, -10, false);
-  const Feasibility up = attached.placed({0.02, 0, 0.1}), stay = fixed.placed({0.02, 0, 0.1});
+  const Pose motion{Mat3::Identity(), Vec3(0.02, 0, 0.1)};
+  const Feasibility up = attached.placed(motion), stay = fixed.placed(motion);
   const ElbowFloor higher(st.robot, h + 0.1);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-2, 2);

@@ -127,9 +127,11 @@ TEST(Report, FindingsCarryTheLibrarysNumbers) {
   ASSERT_EQ(generated().run.code, 0);
   using report::fixed;
   constexpr double kDeg = 180.0 / kPi;
-  // Seed 000 without the (slow) placement search; the best cell is read
-  // from the report and its profile recomputed here.
-  Study s0 = load_study("seed000");
+  // Seed 000 as the seed posed it (the findings' basis: joint limits only,
+  // without the study's cell and constraints), without the (slow) placement
+  // search; the best cell is read from the report (the first placement map
+  // is the joint-limits-only one) and its profile recomputed here.
+  Study s0 = as_posed(load_study("seed000"));
   const Grid pgrid = s0.placement_grid;
   s0.has_placement = false;
   const StudyResults r0 = run_study(s0);
@@ -180,6 +182,11 @@ TEST(Report, FindingsCarryTheLibrarysNumbers) {
   EXPECT_IN_TEXT("(max speed ratio " + fixed(best.optimum_speed_ratio, 2) + "), plan " +
                  fixed(best.plan.objective * 1e-3, 1) + " N/mm");
   EXPECT_GT(best.optimum_speed_ratio, 1.0);
+
+  // The cell's numbers beside them (issue 15): the study's section and a finding.
+  EXPECT_IN_TEXT("Cell of seed000_thin_wall");
+  EXPECT_IN_TEXT("Joint limits only: ");
+  EXPECT_IN_TEXT("σmin/σmax ≥ 0.050");
 
   // Seed 001: q4 against ψ and the eight solutions of its pose.
   const Study s1 = load_study("seed001");
