@@ -49,7 +49,13 @@ std::vector<LegendEntry> category_legend(const Study& st) {
 // What the study's states must satisfy beyond the joint limits, in words.
 std::string cell_text(const Study& st) {
   std::string t;
-  if (st.collision) t = "clear of the cell (" + st.collision->describe() + ")";
+  if (st.collision) {
+    // The cell's description names its file: the name is enough here.
+    std::string d = st.collision->describe();
+    const size_t slash = d.rfind('/', d.find(','));
+    if (slash != std::string::npos) d = d.substr(slash + 1);
+    t = "clear of the cell (" + d + ")";
+  }
   const Constraints& c = st.constraints;
   if (c.min_condition > 0) t += (t.empty() ? "" : ", ") + std::string("σmin/σmax ≥ ") + fixed(c.min_condition, 3);
   if (c.limit_margin_rad > 0) t += (t.empty() ? "" : ", ") + fixed(c.limit_margin_rad * kDeg, 1) + "° inside the joint limits";
@@ -320,17 +326,19 @@ void add_path_section(Document& doc, const StudyRun& run) {
     if (r.maps_as_posed) {
       // Beside them, the same two as the seeds posed them (joint limits only).
       const FeasibilityMaps& lo = *r.maps_as_posed;
-      ms.push_back({"some ψ, limits only: " + std::to_string(count(lo.some_psi, Cell::Feasible)), &lo.some_psi});
-      ms.push_back({"constant ψ, limits only: " + std::to_string(count(lo.constant_psi, Cell::Feasible)), &lo.constant_psi});
+      ms.push_back({"some ψ, limits: " + std::to_string(count(lo.some_psi, Cell::Feasible)), &lo.some_psi});
+      ms.push_back({"constant ψ, limits: " + std::to_string(count(lo.constant_psi, Cell::Feasible)), &lo.constant_psi});
     }
     SmallMultiples sm;
     sm.count = int(ms.size());
-    sm.columns = int(ms.size());
+    // With the joint-limits-only pair beside them: two rows of three.
+    sm.columns = std::min(int(ms.size()), 3);
     sm.gap_pt = 6;
     sm.legend = category_legend(run.study);
-    const double w = body_rect().w / double(ms.size());
+    const int map_rows = (sm.count + sm.columns - 1) / sm.columns;
+    const double w = body_rect().w / double(sm.columns);
     doc.figure(
-        std::min(330.0, (w - 40) / aspect + 80),
+        std::min(330.0 * map_rows, map_rows * ((w - 40) / aspect + 50) + 30),
         [&run, ms, sm](cairo_t* cr, const Rect& area) {
           draw_small_multiples(cr, sm, area, [&](cairo_t* c, int i, const Rect& cell) {
             draw_category_map(c, category_map(run.results.maps.grid, *ms[size_t(i)].second, ms[size_t(i)].first), cell);
@@ -340,8 +348,8 @@ void add_path_section(Document& doc, const StudyRun& run) {
             "'Some ψ': every path point has a feasible ψ, which may change along the path; 'one constant ψ': a "
             "single ψ is feasible at every point." +
             (r.maps_as_posed ? " Feasible means within the joint limits and " + cell_text(st) +
-                                   ", tested exactly at the arcs' midpoints and on the 1° grid within them; the last two "
-                                   "maps are the joint limits alone, as the seeds pose the question."
+                                   ", tested exactly at the arcs' midpoints and on the 1° grid within them; the maps "
+                                   "marked 'limits' are the joint limits alone, as the seeds pose the question."
                              : std::string()) +
             " Axes x and z in metres; titles count the feasible cells (of " + std::to_string(reachable) + " reachable).");
   }
