@@ -10,6 +10,7 @@ add_library(swivel_collision
   collision_scene.cpp
   clearance.cpp
   motion_bound.cpp
+  sphere_cover.cpp
   free_arcs.cpp
 )
 target_link_libraries(swivel_collision PUBLIC swivel_meshes PRIVATE fcl yaml-cpp)

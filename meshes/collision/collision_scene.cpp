@@ -5,7 +5,7 @@
 
 namespace swivel {
 
-CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment env) {
+CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment env, double cover_cell_m) {
   CollisionScene s;
   s.robot = robot;
   s.model = std::move(model);
@@ -54,6 +54,7 @@ CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment 
     s.parts.push_back(std::move(p));
   }
 
+  for (ScenePart& p : s.parts) p.cover = sphere_tree(p.shapes, cover_cell_m);
   // Lever arms (in each body's frame, from the zero pose: joint c's axis and
   // origin are fixed in body c's frame).
   {
@@ -64,6 +65,19 @@ CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment 
       const Vec3 o = Fc.R.transpose() * (a0.frames[c - 1].p - Fc.p);
       const Vec3 z = Fc.R.transpose() * a0.frames[c - 1].R.col(2);
       const Vec3 centre = Fc.R.transpose() * (a0.frames[c].p - Fc.p);  // S (c = 1, 2), W (c = 5, 6): frame c's origin
+      // S (frame 1's origin) is fixed in the frames of bodies 0..3, W (frame
+      // 5's) in those of 5..7: joints 1..3 turn about axes through S, 5..7
+      // about axes through W.
+      const Vec3 S = Fc.R.transpose() * (a0.frames[1].p - Fc.p), W = Fc.R.transpose() * (a0.frames[5].p - Fc.p);
+      ScenePart& part = s.parts[k];
+      for (const CoverNode& node : part.cover) {
+        const CoverSphere& sp = node.sphere;
+        Vec3 d = sp.centre - o;
+        d -= z * z.dot(d);
+        part.axis_lever.push_back(d.norm() + sp.radius);
+        part.s_lever.push_back((sp.centre - S).norm() + sp.radius);
+        part.w_lever.push_back((sp.centre - W).norm() + sp.radius);
+      }
       for (const CollisionShape& sh : s.model.bodies[k].shapes) {
         double r;
         for (const Vec3& x : hull_points(sh, r)) {

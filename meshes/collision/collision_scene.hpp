@@ -16,6 +16,7 @@
 #include "analysis/model/robot.hpp"
 #include "meshes/collision/collision_model.hpp"
 #include "meshes/collision/environment.hpp"
+#include "meshes/collision/sphere_cover.hpp"
 
 namespace swivel {
 
@@ -26,6 +27,13 @@ struct ScenePart {
   int body = -1;                      // 0..8 for robot parts, -1 for the environment
   bool floor = false;
   std::vector<CollisionShape> shapes;  // robot parts: in the body's frame; obstacles: in the base frame
+  // Bounding spheres covering the shapes as a tree (sphere_cover.hpp), same frame.
+  std::vector<CoverNode> cover;
+  // Robot parts, per node of the cover: the largest distance of its
+  // points from the axis of the part's own joint (joint c of chain body c,
+  // the tool's c = 7), from the shoulder S (bodies 0..3, where S is fixed)
+  // and from the wrist W (bodies 5..8, where W is fixed); body-frame constants.
+  std::vector<double> axis_lever, s_lever, w_lever;
 };
 
 struct CheckedPair {
@@ -54,6 +62,7 @@ struct CollisionScene {
 };
 
 // Builds the parts and applies the pair rules (the q = 0 distances are FCL's).
-CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment env);
+// `cover_cell_m`: the grid of the bounding-sphere cover of the meshes.
+CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment env, double cover_cell_m = 0.04);
 
 }  // namespace swivel

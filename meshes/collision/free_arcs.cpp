@@ -56,8 +56,10 @@ struct Marcher {
       if (b >= 1 && b <= 6) moving_body[i] = b;
     }
     cert.resize(s.pairs.size());
+    world_centres.resize(s.parts.size());
     for (size_t i = 0; i < s.pairs.size(); ++i)
-      cert[i].static_pair = moving_body[s.pairs[i].a] < 0 && moving_body[s.pairs[i].b] < 0;
+      cert[i].static_pair = (moving_body[s.pairs[i].a] < 0 && moving_body[s.pairs[i].b] < 0) ||
+                            (s.parts[s.pairs[i].a].body == 1 && s.parts[s.pairs[i].b].floor);  // body 1 turns about the vertical J1 axis
   }
 
   double pair_speed(int i, double psi, double h) const {
@@ -70,23 +72,218 @@ struct Marcher {
     return s;
   }
 
-  // The largest radius r found with r·V(r) ≤ d (V non-decreasing in r).
-  double certify(int i, double psi, double d) const {
-    if (cert[i].static_pair) return kWholeCircle;
-    const double v0 = pair_speed(i, psi, 0);
-    if (!(v0 > 0)) {
-      if (pair_speed(i, psi, kWholeCircle) == 0) return kWholeCircle;
+  // ---- The certificate of one pair at ψ (docs/collision.md, "Local levers") --
+  // Per pair of cover spheres (i of a, j of b): D_ij, a lower bound of the
+  // distance between the geometry inside them less padding and slack, and
+  // the lever arms their points have; the pair is certified on |ψ − ψ₀| ≤ r
+  // when r·V_ij(r) ≤ D_ij for every (i, j).
+  struct Entry {
+    double D;     // lower bound less padding and slack
+    double span;  // 2ρ_i + 2ρ_j: the distance of the two groups is ≤ lower bound + span
+    double wa, wb;      // world levers (factors())
+    double ax, s, w;    // chain levers of the later body's sphere (link pairs)
+    int na = 0, nb = -1;  // the cover nodes
+  };
+  struct Fac {
+    double Fa = 0, Fb = 0, Qc = 0, QS = 0, QW = 0, cap = kInf;
+    bool chain = false;
+  };
+  std::vector<Entry> entries, best;
+  std::vector<std::pair<double, Entry>> heap;
+  std::vector<std::vector<Vec3>> world_centres;  // per robot part, at `centres_psi`
+  double centres_psi = std::nan("");
+  size_t bound_queries = 0;
+
+  static double times(double f, double lever) { return lever == 0 ? 0.0 : f * lever; }  // a point on the axis does not move
+
+  Fac factors(int i, double psi, double h) const {
+    const CheckedPair& p = scene.pairs[i];
+    const ScenePart &pa = scene.parts[p.a], &pb = scene.parts[p.b];
+    const std::array<double, 8> Q = mb.joint_rates(psi, h);
+    Fac f;
+    f.cap = pair_speed(i, psi, h);  // the whole-body bound, also valid
+    const std::array<double, 9> F = pb.floor ? mb.floor_factors(Q) : mb.factors(Q);
+    f.Fa = F[pa.body];
+    if (pb.body < 0) return f;
+    f.Fb = F[pb.body];
+    int ca = pa.body == kToolBody ? 7 : pa.body, cb = pb.body == kToolBody ? 7 : pb.body;
+    if (ca > cb) std::swap(ca, cb);
+    f.chain = true;
+    f.Qc = cb == 4 ? 0.0 : Q[cb];
+    for (int m = ca + 1; m < cb; ++m) (m <= 3 ? f.QS : f.QW) += Q[m];  // Q[4] = 0
+    return f;
+  }
+
+  static double speed(const Entry& e, const Fac& f) {
+    double v = std::min(f.cap, times(f.Fa, e.wa) + times(f.Fb, e.wb));
+    if (f.chain) v = std::min(v, times(f.Qc, e.ax) + times(f.QS, e.s) + times(f.QW, e.w));
+    return v;
+  }
+
+  static double smallest_ratio(const std::vector<Entry>& E, const Fac& f) {
+    double m = kInf;
+    for (const Entry& e : E) m = std::min(m, e.D / speed(e, f));
+    return m;
+  }
+
+  // The largest radius r found with r·V_ij(r) ≤ D_ij for all entries (V
+  // non-decreasing in r): from r ≤ min D/V(0), then bisection.
+  double radius(int i, double psi, const std::vector<Entry>& E) const {
+    if (E.empty()) return kWholeCircle;
+    double hi = std::min(kWholeCircle, smallest_ratio(E, factors(i, psi, 0)));
+    if (!(hi > 0)) return 0;
+    const Fac fh = factors(i, psi, hi);
+    std::vector<Entry> binding;  // entries that could stop a radius ≤ hi
+    for (const Entry& e : E)
+      if (!(hi * speed(e, fh) <= e.D)) binding.push_back(e);
+    if (binding.empty()) return hi;
+    double lo = std::min(hi, std::max(0.0, smallest_ratio(binding, fh)));  // V(lo) ≤ V(hi): lo·V(lo) ≤ D
+    auto holds = [&](double h) {
+      const Fac f = factors(i, psi, h);
+      for (const Entry& e : binding)
+        if (!(h * speed(e, f) <= e.D)) return false;
+      return true;
+    };
+    // Halving first (the bound may be +inf on wide windows), then bisection.
+    for (double h = 0.5 * hi; h > lo; h *= 0.5) {
+      if (holds(h)) {
+        lo = h;
+        break;
+      }
+      hi = h;
     }
-    double hi = v0 > 0 ? std::min(kWholeCircle, d / v0) : kWholeCircle;
-    if (hi * pair_speed(i, psi, hi) <= d) return hi;
-    const double vh = pair_speed(i, psi, hi);
-    double lo = std::isfinite(vh) ? d / vh : 0.0;  // lo < hi and V(lo) ≤ V(hi): lo·V(lo) ≤ d
     for (int it = 0; it < 6; ++it) {
       const double mid = 0.5 * (lo + hi);
-      if (mid * pair_speed(i, psi, mid) <= d) lo = mid;
-      else hi = mid;
+      (holds(mid) ? lo : hi) = mid;
     }
     return lo;
+  }
+
+  const std::vector<Vec3>& centres(int part, const PartPoses& poses, double psi) {
+    if (!(centres_psi == psi)) {
+      for (auto& v : world_centres) v.clear();
+      centres_psi = psi;
+    }
+    std::vector<Vec3>& v = world_centres[part];
+    if (v.empty()) {
+      const ScenePart& sp = scene.parts[part];
+      const Pose T = sp.body >= 0 ? poses.body[sp.body] : Pose{};
+      for (const CoverNode& c : sp.cover) v.push_back(T.R * c.sphere.centre + T.p);
+    }
+    return v;
+  }
+
+  // The entry of nodes na of a and nb of b (nb = −1: b's primitives or the
+  // floor), its lower bound raised to `floor_d` (a lower bound of the whole
+  // pair's distance, less margin).
+  Entry entry(int i, int na, int nb, const PartPoses& poses, double psi, double floor_d) {
+    const CheckedPair& p = scene.pairs[i];
+    const ScenePart &pa = scene.parts[p.a], &pb = scene.parts[p.b];
+    const MotionBound::Levers& La = mb.sphere[pa.body];
+    const Vec3& ca = centres(p.a, poses, psi)[na];
+    const double ra = pa.cover[na].sphere.radius;
+    const double margin = scene.env.padding_m + opt.distance_slack_m;
+    Entry e{0, 0, La.world[na], 0, 0, 0, 0};
+    e.na = na, e.nb = nb;
+    if (nb < 0) {
+      double lb = kInf;
+      if (pb.floor) lb = ca.z() - ra - *scene.env.floor_z_m;
+      else
+        for (const CollisionShape& sh : pb.shapes) lb = std::min(lb, ball_primitive_distance(ca, ra, sh, sh.offset));
+      e.D = std::max(lb - margin, floor_d);
+      e.span = 2 * ra;
+      return e;
+    }
+    const Vec3& cb = centres(p.b, poses, psi)[nb];
+    const double rb = pb.cover[nb].sphere.radius;
+    e.D = std::max((ca - cb).norm() - ra - rb - margin, floor_d);
+    e.span = 2 * (ra + rb);
+    if (pb.body < 0) return e;  // a mesh obstacle
+    const MotionBound::Levers& Lb = mb.sphere[pb.body];
+    e.wb = Lb.world[nb];
+    const int cha = pa.body == kToolBody ? 7 : pa.body, chb = pb.body == kToolBody ? 7 : pb.body;
+    const MotionBound::Levers& L = chb >= cha ? Lb : La;
+    const int k = chb >= cha ? nb : na;
+    e.ax = L.axis[k], e.s = L.s[k], e.w = L.w[k];
+    return e;
+  }
+
+  // The entries of pair i at ψ: from the two roots, best first (smallest
+  // D/V at the rates of ψ itself), the limiting node pair is split into
+  // its children until the limiting one is a pair of leaves. Every list on
+  // the way covers the whole geometry of both parts, so any is valid.
+  void make_entries(int i, const PartPoses& poses, double psi, double floor_d) {
+    entries.clear();
+    const CheckedPair& p = scene.pairs[i];
+    const ScenePart &pa = scene.parts[p.a], &pb = scene.parts[p.b];
+    const bool b_tree = !pb.floor && !pb.cover.empty() &&
+                        std::any_of(pb.shapes.begin(), pb.shapes.end(), [](const CollisionShape& s) { return s.kind == CollisionShape::Kind::Mesh; });
+    if (pa.cover.empty()) return;
+    const Fac f0 = factors(i, psi, 0);
+    auto key = [&](const Entry& e) { return e.D / speed(e, f0); };
+    auto later = [&](const std::pair<double, Entry>& x, const std::pair<double, Entry>& y) { return x.first > y.first; };
+    heap.clear();
+    heap.push_back({0.0, entry(i, 0, b_tree ? 0 : -1, poses, psi, floor_d)});
+    heap.back().first = key(heap.back().second);
+    for (int pops = 0; pops < 4000 && !heap.empty(); ++pops) {
+      const Entry top = heap.front().second;
+      if (!(heap.front().first < kWholeCircle)) break;
+      const int ka = pa.cover[top.na].children, kb = top.nb < 0 ? 0 : pb.cover[top.nb].children;
+      if (ka == 0 && kb == 0) break;  // the limit is a pair of leaves
+      std::pop_heap(heap.begin(), heap.end(), later);
+      heap.pop_back();
+      const bool split_a = kb == 0 || (ka > 0 && pa.cover[top.na].sphere.radius >= pb.cover[top.nb].sphere.radius);
+      const CoverNode& n = split_a ? pa.cover[top.na] : pb.cover[top.nb];
+      for (int c = n.first_child; c < n.first_child + n.children; ++c) {
+        Entry e = split_a ? entry(i, c, top.nb, poses, psi, floor_d) : entry(i, top.na, c, poses, psi, floor_d);
+        heap.push_back({key(e), e});
+        std::push_heap(heap.begin(), heap.end(), later);
+      }
+    }
+    for (const auto& h : heap) entries.push_back(h.second);
+  }
+
+  // Certifies pair i at ψ: false when it is within padding (a collision),
+  // else r, the certified radius. Cheap first: the covers' lower bounds
+  // alone, accepted when their radius is at least `cheap_ratio` of what any
+  // exact distance could give; otherwise FCL's distance of the two parts,
+  // a lower bound of every sphere pair's too.
+  bool query(int i, double psi, const PartPoses& poses, double& r) {
+    const double margin = scene.env.padding_m + opt.distance_slack_m;
+    const CheckedPair& p = scene.pairs[i];
+    const bool floor = scene.parts[p.b].floor;
+    double d = -kInf;
+    if (floor) {
+      d = pair_distance(scene, p, poses) - margin;  // exact from the support points, no FCL
+      ++bound_queries;
+      if (!(d > 0)) return false;
+    }
+    make_entries(i, poses, psi, d);
+    if (!floor) {
+      double lb = kInf, ub = kInf;
+      for (const Entry& e : entries) lb = std::min(lb, e.D), ub = std::min(ub, e.D + e.span);
+      if (lb > 0) {
+        const double r_cheap = radius(i, psi, entries);
+        best = entries;  // the most an exact distance could give
+        for (Entry& e : best) e.D = std::max(e.D, ub);
+        if (r_cheap >= opt.cheap_ratio * radius(i, psi, best)) {
+          ++bound_queries;
+          r = r_cheap;
+          return true;
+        }
+      }
+      d = pair_distance(scene, p, poses, kInf, opt.rel_err);
+      ++queries;
+      if (opt.rel_err > 0 && d < opt.exact_below_m + scene.env.padding_m) {  // near: the exact distance
+        d = pair_distance(scene, p, poses);
+        ++queries;
+      }
+      d -= margin;
+      if (!(d > 0)) return false;
+      make_entries(i, poses, psi, d);
+    }
+    r = radius(i, psi, entries);
+    return true;
   }
 
   struct Eval {
@@ -96,8 +293,6 @@ struct Marcher {
     int closest = -1;  // smallest certificate reach among pairs
   };
 
-  // Distance (≤ 0 for a collision) of pair i at ψ, lower bound allowed once
-  // it certifies 0.1 rad.
   Eval eval(double psi) {
     Eval e;
     bool have_poses = false;
@@ -129,26 +324,24 @@ struct Marcher {
         continue;
       }
       ensure();
-      const double enough = c.static_pair ? 0.0 : 0.1 * pair_speed(i, psi, 0.1) + scene.env.padding_m + opt.distance_slack_m;
-      double d = pair_distance(scene, scene.pairs[i], poses, enough, opt.rel_err);
-      ++queries;
-      if (opt.rel_err > 0 && d < opt.exact_below_m + scene.env.padding_m && d < enough) {  // near: the exact distance
-        d = pair_distance(scene, scene.pairs[i], poses, enough);
-        ++queries;
-      }
-      d -= scene.env.padding_m + opt.distance_slack_m;
+      double r = 0;
+      bool ok;
       if (c.static_pair) {
+        ok = pair_distance(scene, scene.pairs[i], poses) - scene.env.padding_m - opt.distance_slack_m > 0;
+        ++queries;
         c.static_known = true;
-        c.static_blocked = !(d > 0);
+        c.static_blocked = !ok;
+        r = kWholeCircle;
+      } else {
+        ok = query(i, psi, poses, r);
       }
-      if (!(d > 0)) {
+      if (!ok) {
         c.lo = 1, c.hi = 0;
         e.free = false;
         e.colliding = i;
         hint = i;
         return e;
       }
-      const double r = certify(i, psi, d);
       c.lo = psi - r;
       c.hi = psi + r;
       e.back = std::max(e.back, c.lo);
@@ -268,12 +461,13 @@ struct Marcher {
 }  // namespace
 
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
-                                      const FreeArcOptions& options, size_t* queries) {
+                                      const FreeArcOptions& options, size_t* queries, size_t* bound_queries) {
   CollisionArcs out;
   out.limits = limits;
   Marcher m(scene, forms, gc, options);
   for (const Interval& iv : limits) m.march(iv.lo, iv.hi, out.free);
   if (queries) *queries += m.queries;
+  if (bound_queries) *bound_queries += m.bound_queries;
   // Blocked arcs: the limit arcs minus the free ones, with the pairs met there.
   const IntervalSet blocked = intersect(limits, complement(out.free));
   std::sort(m.events.begin(), m.events.end(), [](const auto& x, const auto& y) { return x.psi < y.psi; });
@@ -312,7 +506,7 @@ FreeArcs free_arcs(const CollisionScene& scene, const SwivelForms& forms, const 
   out.reach = forms.reach;
   if (forms.reach != Reach::Ok) return out;
   for (int gc = 0; gc < 8; ++gc) {
-    out.gc[gc] = configuration_free_arcs(scene, forms, select(limits.gc[gc], options.joints), gc, options, &out.distance_queries);
+    out.gc[gc] = configuration_free_arcs(scene, forms, select(limits.gc[gc], options.joints), gc, options, &out.distance_queries, &out.bound_queries);
     out.union_free = unite(out.union_free, out.gc[gc].free);
   }
   return out;

@@ -40,6 +40,7 @@ struct FreeArcs {
   std::array<CollisionArcs, 8> gc;
   IntervalSet union_free;
   size_t distance_queries = 0;  // FCL distance / collision calls, all configurations
+  size_t bound_queries = 0;     // certificates from the sphere covers (or the floor's support points) alone, no FCL
 };
 
 struct FreeArcOptions {
@@ -51,11 +52,14 @@ struct FreeArcOptions {
   double rel_err = 1.0;
   double exact_below_m = 0.01;
   double distance_slack_m = 1e-6;       // subtracted from every FCL distance (GJK and rounding)
+  // A certificate from the sphere covers alone is taken when its radius is
+  // at least this share of the largest one an exact distance could give.
+  double cheap_ratio = 0.5;
   std::string joints = "all";           // which joint-limit arcs (analysis/redundancy/arcs.hpp select())
 };
 
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
-                                      const FreeArcOptions& options = {}, size_t* queries = nullptr);
+                                      const FreeArcOptions& options = {}, size_t* queries = nullptr, size_t* bound_queries = nullptr);
 FreeArcs free_arcs(const CollisionScene& scene, const SwivelForms& forms, const FeasibleArcs& limits,
                    const FreeArcOptions& options = {});
 

@@ -83,6 +83,39 @@ MotionBound motion_bound(const CollisionScene& scene, const SwivelForms& forms, 
   m.axis_lever = scene.axis_lever;
   m.joint_origin_lever = scene.joint_origin_lever;
   m.dh_d = {0, robot.d_bs_m, 0, robot.d_se_m, 0, robot.d_ew_m, 0, robot.d_wf_m};
+
+  // Local levers per sphere of each part's cover.
+  m.u_horizontal = std::hypot(forms.u_sw.x(), forms.u_sw.y());
+  m.z6_horizontal = std::hypot(a.frames[6].R(0, 2), a.frames[6].R(1, 2));
+  m.shoulder_wrist_m = (forms.wrist - forms.shoulder).norm();
+  for (int k = 0; k < 9; ++k) {
+    const ScenePart& part = scene.parts[k];
+    MotionBound::Levers& L = m.sphere[k];
+    const size_t n = part.cover.size();
+    L.world.assign(n, 0.0);
+    L.axis = part.axis_lever;
+    L.s = part.s_lever;
+    L.w = part.w_lever;
+    L.axis.resize(n, 0.0), L.s.resize(n, 0.0), L.w.resize(n, 0.0);  // body 0: none computed (it never moves)
+    const Pose F = k == kToolBody ? compose(a.frames[7], scene.model.bodies[k].offset) : a.frames[std::min(k, 7)];
+    const Vec3 S = F.R.transpose() * (forms.shoulder - F.p), u = F.R.transpose() * forms.u_sw;
+    for (size_t i = 0; i < n; ++i) {
+      const CoverSphere& sp = part.cover[i].sphere;
+      if (k == 4) L.s[i] = (sp.centre - S).norm() + sp.radius;  // q4 is fixed for the pose: so is S in frame 4
+      if (k >= 5) L.s[i] = L.w[i] + m.shoulder_wrist_m;
+      Vec3 d = sp.centre - S;
+      d -= u * u.dot(d);
+      switch (k) {
+        case 1: L.world[i] = L.axis[i]; break;  // about the J1 axis
+        case 2: L.world[i] = L.s[i]; break;     // about S
+        case 3:
+        case 4: L.world[i] = d.norm() + sp.radius; break;  // about the S–W line
+        case 5:
+        case 6: L.world[i] = L.w[i]; break;  // about W
+        default: break;                      // 0, 7, 8 do not move
+      }
+    }
+  }
   return m;
 }
 
@@ -129,6 +162,28 @@ std::array<double, 9> MotionBound::speeds(double psi0, double h) const {
   for (int k = 0; k < 9; ++k)
     if (lever[k] == 0) v[k] = 0;  // no geometry (or not moving): nothing to bound
   return v;
+}
+
+std::array<double, 9> MotionBound::factors(const std::array<double, 8>& q) const {
+  std::array<double, 9> f{};
+  f[1] = std::min(q[1], 1 + q[2] + q[3]);
+  f[2] = std::min(q[1] + q[2], 1 + q[3]);
+  f[3] = f[4] = 1;
+  f[5] = std::min(1 + q[5], q[6] + q[7]);
+  f[6] = std::min(1 + q[5] + q[6], q[7]);
+  return f;
+}
+
+std::array<double, 9> MotionBound::floor_factors(const std::array<double, 8>& q) const {
+  // Horizontal parts: ω₁ = q₁'z₀ (vertical); ω₂ = q₁'z₀ + q₂'z₁ = u − q₃'z₂;
+  // ω₃ = ω₄ = u; ω₅ = u + q₅'z₄ = −q₇'z₆ − q₆'z₅; ω₆ = u + q₅'z₄ + q₆'z₅ = −q₇'z₆.
+  const double uh = u_horizontal, zh = z6_horizontal;
+  std::array<double, 9> f{};
+  f[2] = std::min(q[2], uh + q[3]);
+  f[3] = f[4] = uh;
+  f[5] = std::min(uh + q[5], q[6] + zh * q[7]);
+  f[6] = std::min(uh + q[5] + q[6], zh * q[7]);
+  return f;
 }
 
 double MotionBound::speed(int body, double psi0, double h) const { return speeds(psi0, h)[body]; }

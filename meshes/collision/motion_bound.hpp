@@ -55,6 +55,28 @@ struct MotionBound {
   double chain_speed(int a, int b, double psi0, double h) const;
   std::array<double, 9> axis_lever{}, joint_origin_lever{};
   std::array<double, 8> dh_d{};  // d_k, k = 1..7
+
+  // ---- Local levers (docs/collision.md, "Local levers") -------------------
+  // Bounds F_k on |ω_k| (per unit ψ) from the joint rates Q (joint_rates()),
+  // so that a point of body k at lever ℓ (its distance from the axis or
+  // point the body turns about: J1 axis for 1, S for 2, the S–W line for 3
+  // and 4, W for 5 and 6) moves at most at F_k·ℓ; 0 for bodies 0, 7, 8.
+  std::array<double, 9> factors(const std::array<double, 8>& Q) const;
+  // The same for the vertical component of the velocity (the floor): with
+  // ω_h the horizontal part of ω, |v_z| = |e_z·(ω_h × r)| ≤ |ω_h|·|r|;
+  // ω₁ ∥ z₀ is vertical (0), ω₃ = ω₄ = u (|u_h|·distance from the S–W line).
+  std::array<double, 9> floor_factors(const std::array<double, 8>& Q) const;
+  double u_horizontal = 0, z6_horizontal = 0;  // |u_h|, |(z₆)_h| (joint 7's axis, fixed with the flange)
+  double shoulder_wrist_m = 0;                 // |S − W|, fixed for the pose
+  // Per robot part (0..8), per sphere of its cover: the lever arms its
+  // points have — `world`: for factors() as above; `axis`: from the part's
+  // own joint axis; `s`: a bound on the distance from S valid over the
+  // window (bodies 0..4: S is fixed in their frames, body 4's from q4;
+  // bodies 5..8: |x − W| + |S − W|); `w`: from W (bodies 5..8).
+  struct Levers {
+    std::vector<double> world, axis, s, w;
+  };
+  std::array<Levers, 9> sphere;
 };
 
 MotionBound motion_bound(const CollisionScene& scene, const SwivelForms& forms, int gc);
