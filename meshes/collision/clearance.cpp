@@ -4,6 +4,8 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
+
 #include "analysis/kinematics/kinematics.hpp"
 
 namespace swivel {
@@ -134,13 +136,86 @@ Clearance clearance(const CollisionScene& scene, const Joints& q) {
   return c;
 }
 
-bool in_collision(const CollisionScene& scene, const Joints& q, int* pair) {
+bool fcl_in_collision(const CollisionScene& scene, const Joints& q, int* pair) {
   const PartPoses poses = part_poses(scene, q);
   for (size_t i = 0; i < scene.pairs.size(); ++i) {
-    const bool hit = scene.env.padding_m > 0 ? pair_distance(scene, scene.pairs[i], poses, scene.env.padding_m) <= scene.env.padding_m
+    const bool hit = scene.env.padding_m > 0 ? pair_distance(scene, scene.pairs[i], poses) <= scene.env.padding_m
                                              : pair_collides(scene, scene.pairs[i], poses);
     if (hit) {
       if (pair) *pair = static_cast<int>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+
+struct CoverTest {
+  const ScenePart &a, &b;
+  Pose Ta, Tb;
+  double gap;
+  bool b_tree;  // b's own cover (robot parts, mesh obstacles); else b's primitives or the floor
+  double floor_z = 0;
+
+  Vec3 centre(const ScenePart& p, const Pose& T, int n) const { return T.R * p.cover[n].sphere.centre + T.p; }
+
+  // Lower bound on the distance from a's node na to b's node nb (nb < 0: to b itself).
+  double lower(int na, int nb) const {
+    const Vec3 ca = centre(a, Ta, na);
+    const double ra = a.cover[na].sphere.radius;
+    if (nb < 0) {
+      if (b.floor) return ca.z() - ra - floor_z;
+      double d = std::numeric_limits<double>::infinity();
+      for (const CollisionShape& sh : b.shapes) d = std::min(d, ball_primitive_distance(ca, ra, sh, sh.offset));
+      return d;
+    }
+    return (ca - centre(b, Tb, nb)).norm() - ra - b.cover[nb].sphere.radius;
+  }
+
+  // Every leaf pair below (na, nb) farther apart than gap (pruned where a node pair already is).
+  bool apart(int na, int nb) const {
+    if (lower(na, nb) > gap) return true;
+    const CoverNode& A = a.cover[na];
+    const int kb = nb < 0 ? 0 : b.cover[nb].children;
+    if (A.children == 0 && kb == 0) return false;
+    if (kb == 0 || (A.children > 0 && A.sphere.radius >= b.cover[nb].sphere.radius)) {
+      for (int c = A.first_child; c < A.first_child + A.children; ++c)
+        if (!apart(c, nb)) return false;
+      return true;
+    }
+    const CoverNode& B = b.cover[nb];
+    for (int c = B.first_child; c < B.first_child + B.children; ++c)
+      if (!apart(na, c)) return false;
+    return true;
+  }
+};
+
+}  // namespace
+
+bool covers_apart(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double gap) {
+  const ScenePart &A = scene.parts[pair.a], &B = scene.parts[pair.b];
+  if (A.cover.empty()) return true;  // no geometry
+  bool b_tree = !B.floor && !B.cover.empty();
+  if (b_tree && B.body < 0) b_tree = std::any_of(B.shapes.begin(), B.shapes.end(), [](const CollisionShape& s) { return s.kind == CollisionShape::Kind::Mesh; });
+  CoverTest t{A, B, pose_of(A, poses), pose_of(B, poses), gap, b_tree, B.floor ? *scene.env.floor_z_m : 0.0};
+  return t.apart(0, b_tree ? 0 : -1);
+}
+
+bool in_collision(const CollisionScene& scene, const Joints& q, int* pair, int* hint) {
+  const PartPoses poses = part_poses(scene, q);
+  const double pad = scene.env.padding_m;
+  const int n = static_cast<int>(scene.pairs.size());
+  const int first = hint && *hint >= 0 && *hint < n ? *hint : -1;
+  for (int k = -1; k < n; ++k) {
+    const int i = k < 0 ? first : k;
+    if (i < 0 || (k >= 0 && i == first)) continue;
+    const CheckedPair& p = scene.pairs[i];
+    if (covers_apart(scene, p, poses, pad)) continue;
+    const bool hit = pad > 0 ? pair_distance(scene, p, poses) <= pad : pair_collides(scene, p, poses);
+    if (hit) {
+      if (pair) *pair = i;
+      if (hint) *hint = i;
       return true;
     }
   }

@@ -38,9 +38,20 @@ struct Clearance {
 };
 Clearance clearance(const CollisionScene& scene, const Joints& q);
 
-// Some checked pair closer than padding (FCL collision tests, or distances
-// when padding > 0): what a sampling planner checks per sample. `pair`, if
-// given, receives the first colliding pair's index.
-bool in_collision(const CollisionScene& scene, const Joints& q, int* pair = nullptr);
+// Some checked pair closer than padding: what a sampling planner checks per
+// sample. `pair`, if given, receives the first colliding pair's index.
+// Exact, and cheap where it can be: a pair whose sphere covers
+// (sphere_cover.hpp) stay apart — every pair of leaves farther than padding
+// after pruning the trees — cannot touch; the others get FCL's collision
+// test (distances when padding > 0). The pair that collided last is tried
+// first (`hint`, optional, in and out).
+bool in_collision(const CollisionScene& scene, const Joints& q, int* pair = nullptr, int* hint = nullptr);
+// The same answer from FCL alone (collide() of every checked pair, the
+// floor a 100 m box; distances when padding > 0): the reference the tests
+// and the benchmark sample with, independent of the covers and of
+// pair_distance.
+bool fcl_in_collision(const CollisionScene& scene, const Joints& q, int* pair = nullptr);
+// True when the sphere covers prove pair `pair` farther apart than `gap`.
+bool covers_apart(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double gap);
 
 }  // namespace swivel

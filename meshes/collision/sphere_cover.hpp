@@ -26,7 +26,8 @@ std::vector<CoverSphere> sphere_cover(const std::vector<CollisionShape>& shapes,
 
 // A three-level tree of such spheres: node 0 the root, its children the
 // leaves grouped by a grid 3× coarser, their children the leaves; every
-// node's sphere contains its children's (so all the geometry below it).
+// node's sphere contains the leaf spheres below it (so all the geometry
+// below it; the root's is fitted to the leaves, not to the groups).
 struct CoverNode {
   CoverSphere sphere;
   int first_child = 0, children = 0;  // children are nodes [first_child, first_child + children)

@@ -50,8 +50,10 @@ obstacles:
 )", "bench_collision.yaml");
 }
 
-// The sampled answer: per configuration, the in-limit 1° samples that do not collide.
-std::array<std::vector<char>, 8> sampled(const CollisionScene& s, const SwivelForms& f, size_t* checks) {
+// The sampled answer: per configuration, the in-limit 1° samples that do not
+// collide — by FCL's collide() of every pair (the peers' way) or, `fast`, by
+// swivel's in_collision() (sphere-cover rejects first, then FCL).
+std::array<std::vector<char>, 8> sampled(const CollisionScene& s, const SwivelForms& f, size_t* checks, bool fast = false) {
   std::array<std::vector<char>, 8> free;
   for (int k = 0; k < 360; ++k) {
     const double psi = -kPi + k * (2 * kPi / 360);
@@ -59,7 +61,7 @@ std::array<std::vector<char>, 8> sampled(const CollisionScene& s, const SwivelFo
     for (int gc = 0; gc < 8; ++gc) {
       bool ok = sols[gc].within_limits;
       if (ok) {
-        ok = !in_collision(s, sols[gc].q);
+        ok = fast ? !in_collision(s, sols[gc].q) : !fcl_in_collision(s, sols[gc].q);
         if (checks) ++*checks;
       }
       free[gc].push_back(ok);
@@ -68,11 +70,58 @@ std::array<std::vector<char>, 8> sampled(const CollisionScene& s, const SwivelFo
   return free;
 }
 
+// The built-in model with a wall next to the flange (docs/performance.md):
+// the joint vectors of the in-limit 1° samples of all 8 configurations.
+struct BuiltinData {
+  std::optional<CollisionScene> scene;
+  std::vector<Joints> qs;
+  int colliding = 0;
+};
+BuiltinData& builtin_data() {
+  static BuiltinData d;
+  return d;
+}
+
+bool builtin_setup() {
+  BuiltinData& d = builtin_data();
+  const Robot robot = load_robot("iiwa7");
+  d.scene = make_scene(robot, builtin_collision_model(robot), parse_environment(R"(
+floor_z_m: 0
+allowed_contacts: [[link_7, wall]]
+obstacles:
+  - {name: wall, box: {size_m: [0.03, 1.2, 1.0]}, position_m: [0.515, 0, 0.5]}
+)", "builtin_wall.yaml"));
+  Pose pose;
+  pose.p = Vec3(0.5, 0, 0.8);
+  pose.R << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  const SwivelForms f = swivel_forms(robot, pose);
+  for (int k = 0; k < 360; ++k) {
+    const auto sols = joints_at_all(robot, f, -kPi + k * (2 * kPi / 360));
+    for (const auto& s : sols)
+      if (s.within_limits) d.qs.push_back(s.q);
+  }
+  // Colliding ones too: every 4th with q2 = 1.9 rad (the arm bent down to the floor).
+  for (size_t k = 0; k < d.qs.size(); k += 4) {
+    Joints q = d.qs[k];
+    q[1] = 1.9;
+    d.qs.push_back(q);
+  }
+  int differ = 0;
+  for (const Joints& q : d.qs) {
+    const bool hit = in_collision(*d.scene, q);
+    d.colliding += hit;
+    differ += hit != fcl_in_collision(*d.scene, q);
+  }
+  std::printf("collision (built-in model, wall): %zu joint vectors, %d colliding, in_collision() vs FCL alone: %d differ\n", d.qs.size(),
+              d.colliding, differ);
+  return differ == 0;
+}
+
 bool setup() {
   const std::string urdf = urdf_path();
   if (!std::filesystem::exists(urdf)) {
     std::printf("collision benchmarks SKIPPED: no iiwa7 URDF at %s (set SWIVEL_IIWA7_URDF)\n", urdf.c_str());
-    return true;
+    return builtin_setup();
   }
   CollisionData& d = data();
   const Robot robot = load_robot("iiwa7");
@@ -113,11 +162,16 @@ bool setup() {
       }
     }
     std::printf("collision: %s, %zu triangles, %zu checked pairs; pose %d: %d configurations blocked, "
-                "%d free-arc ends, %zu distance queries (certified) vs %zu sampled collision checks x %zu pairs; "
+                "%d free-arc ends, %zu FCL distance queries + %zu sphere-cover certificates (certified) vs %zu sampled collision checks x %zu pairs; "
                 "sampled vs certified: %d unsound, %d disagreements beyond 1 deg of a boundary\n",
                 d.scene->model.source.c_str(), d.scene->model.triangle_count(), d.scene->pairs.size(), tries, blocked, boundaries,
-                fa.distance_queries, checks, d.scene->pairs.size(), unsound, disagree);
-    return unsound == 0 && disagree == 0;
+                fa.distance_queries, fa.bound_queries, checks, d.scene->pairs.size(), unsound, disagree);
+    // in_collision() (covers first) against FCL alone at the same samples.
+    const auto fast = sampled(*d.scene, f, nullptr, true);
+    int differ = 0;
+    for (int gc = 0; gc < 8; ++gc) differ += fast[gc] != smp[gc];
+    std::printf("collision: in_collision() and FCL alone differ in %d of 8 configurations' samples\n", differ);
+    return unsound == 0 && disagree == 0 && differ == 0 && builtin_setup();
   }
   std::printf("collision: no pose with blocked arcs found\n");
   return false;
@@ -144,6 +198,45 @@ void BM_CollisionSampled360x8(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CollisionSampled360x8)->Unit(benchmark::kMillisecond);
+
+void BM_CollisionFreeArcsBuiltinWall(benchmark::State& state) {
+  const BuiltinData& d = builtin_data();
+  if (!d.scene) return state.SkipWithError("no setup");
+  Pose pose;
+  pose.p = Vec3(0.5, 0, 0.8);
+  pose.R << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  for (auto _ : state) {
+    const SwivelForms f = swivel_forms(d.scene->robot, pose);
+    const FreeArcs fa = free_arcs(*d.scene, f, feasible_arcs(d.scene->robot, f));
+    benchmark::DoNotOptimize(fa.union_free.data());
+  }
+}
+BENCHMARK(BM_CollisionFreeArcsBuiltinWall)->Unit(benchmark::kMillisecond);
+
+// One exact collision test per joint vector (what a planner calls per node).
+void BM_InCollisionBuiltinWall(benchmark::State& state) {
+  const BuiltinData& d = builtin_data();
+  if (!d.scene) return state.SkipWithError("no setup");
+  const bool fcl_only = state.range(0) != 0;
+  size_t k = 0;
+  for (auto _ : state) {
+    const Joints& q = d.qs[k++ % d.qs.size()];
+    benchmark::DoNotOptimize(fcl_only ? fcl_in_collision(*d.scene, q) : in_collision(*d.scene, q));
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_InCollisionBuiltinWall)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_CollisionSampledFast360x8(benchmark::State& state) {
+  const CollisionData& d = data();
+  if (!d.scene) return state.SkipWithError("no URDF");
+  for (auto _ : state) {
+    const SwivelForms f = swivel_forms(d.scene->robot, d.pose);
+    const auto smp = sampled(*d.scene, f, nullptr, true);
+    benchmark::DoNotOptimize(smp.data());
+  }
+}
+BENCHMARK(BM_CollisionSampledFast360x8)->Unit(benchmark::kMillisecond);
 
 const bool registered = swivel::bench::add_suite({"collision", setup, [](const swivel::bench::Timings& t) {
   const auto e = t.find("BM_CollisionFreeArcsAll8"), s = t.find("BM_CollisionSampled360x8");

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <random>
 
 #include "analysis/core/input_error.hpp"
@@ -226,6 +227,146 @@ TEST(MotionBound, BoundsFiniteDifferenceSpeeds) {
   EXPECT_GT(checked, 10000);
 }
 
+// The sphere covers contain the geometry: every triangle lies in one leaf
+// sphere, every node's sphere contains its children's; the ball–primitive
+// distances are lower bounds (points on the obstacles' surfaces).
+TEST(SphereCover, ContainsTheGeometry) {
+  const Robot& r = iiwa7();
+  const CollisionScene s = make_scene(r, builtin_collision_model(r, 0.02), three_obstacles());
+  int leaves_checked = 0;
+  for (int k = 0; k < 9; ++k) {
+    const ScenePart& p = s.parts[k];
+    // Every node's sphere contains the leaf spheres below it.
+    std::function<void(size_t, int)> below = [&](size_t n, int c) {
+      const CoverNode& child = p.cover[c];
+      if (child.children == 0)
+        EXPECT_LE((child.sphere.centre - p.cover[n].sphere.centre).norm() + child.sphere.radius, p.cover[n].sphere.radius + 1e-12) << k;
+      for (int g = child.first_child; g < child.first_child + child.children; ++g) below(n, g);
+    };
+    for (size_t n = 0; n < p.cover.size(); ++n)
+      for (int c = p.cover[n].first_child; c < p.cover[n].first_child + p.cover[n].children; ++c) below(n, c);
+    for (const CollisionShape& sh : p.shapes)
+      for (const auto& t : sh.triangles) {
+        bool inside = false;
+        for (const CoverNode& node : p.cover) {
+          if (node.children) continue;
+          bool all = true;
+          for (uint32_t v : t) all &= (sh.offset.R * sh.vertices[v] + sh.offset.p - node.sphere.centre).norm() <= node.sphere.radius;
+          if (all) inside = true;
+        }
+        EXPECT_TRUE(inside) << "body " << k;
+        ++leaves_checked;
+      }
+  }
+  EXPECT_GT(leaves_checked, 1000);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (size_t part = 9; part < s.parts.size(); ++part) {
+    if (s.parts[part].floor) continue;
+    const CollisionShape& sh = s.parts[part].shapes[0];
+    for (int t = 0; t < 2000; ++t) {
+      // A point on the solid's surface, and a ball somewhere near it.
+      Vec3 x(u(rng), u(rng), u(rng));
+      if (sh.kind == CollisionShape::Kind::Box) {
+        const int axis = t % 3;
+        x = x.cwiseProduct(0.5 * sh.size);
+        x[axis] = (x[axis] < 0 ? -0.5 : 0.5) * sh.size[axis];
+      } else if (sh.kind == CollisionShape::Kind::Cylinder) {
+        const double a = kPi * u(rng);
+        x = t % 3 ? Vec3(sh.radius * std::cos(a), sh.radius * std::sin(a), 0.5 * sh.length * x.z())
+                  : Vec3(sh.radius * x.x() * std::cos(a), sh.radius * x.x() * std::sin(a), 0.5 * sh.length * (x.z() < 0 ? -1 : 1));
+      } else {
+        x = sh.radius * x.normalized();
+      }
+      const Vec3 xb = sh.offset.R * x + sh.offset.p;
+      const Vec3 c = xb + 0.3 * Vec3(u(rng), u(rng), u(rng));
+      const double rad = 0.05 * (1 + u(rng));
+      EXPECT_LE(ball_primitive_distance(c, rad, sh, sh.offset), (c - xb).norm() - rad + 1e-12) << s.name(part);
+    }
+  }
+}
+
+// The local levers bound the motion of every vertex of the sphere they
+// belong to, against finite differences: in the world (factors()), its
+// vertical part (floor_factors()) and, for link pairs, in the earlier
+// body's frame (the chain: own axis, S, W levers of the later body's sphere).
+TEST(MotionBound, LocalLeversBoundFiniteDifferenceSpeeds) {
+  const Robot& r = iiwa7();
+  const CollisionScene s = make_scene(r, builtin_collision_model(r, 0.02), Environment{});
+  std::mt19937_64 rng(1515);
+  std::uniform_real_distribution<double> upsi(-kPi, kPi);
+  long checked = 0;
+  for (int pose = 0; pose < 8; ++pose) {
+    const Joints q0 = test::random_q_within(r, rng);
+    const SwivelForms forms = swivel_forms(r, flange_pose(r, q0));
+    if (forms.reach != Reach::Ok) continue;
+    for (int gc = 0; gc < 8; ++gc) {
+      const MotionBound mb = motion_bound(s, forms, gc);
+      for (int t = 0; t < 4; ++t) {
+        const double psi = upsi(rng), h = 1e-6;
+        const IkSolution a = joints_at(r, forms, psi - h, gc), b = joints_at(r, forms, psi + h, gc);
+        if (a.singular || b.singular || test::joints_diff(a.q, b.q) > 0.1) continue;
+        const PartPoses pa = part_poses(s, a.q), pb = part_poses(s, b.q);
+        const std::array<double, 8> Q = mb.joint_rates(psi, 2 * h);
+        const auto F = mb.factors(Q), G = mb.floor_factors(Q);
+        for (int k = 0; k <= 8; ++k) {
+          const ScenePart& part = s.parts[k];
+          for (size_t n = 0; n < part.cover.size(); ++n) {
+            const CoverSphere& sp = part.cover[n].sphere;
+            for (const CollisionShape& sh : part.shapes)
+              for (size_t v = 0; v < sh.vertices.size(); v += 3) {
+                const Vec3 x = sh.offset.R * sh.vertices[v] + sh.offset.p;
+                if ((x - sp.centre).norm() > sp.radius) continue;
+                const Vec3 vel = ((pb.body[k].R * x + pb.body[k].p) - (pa.body[k].R * x + pa.body[k].p)) / (2 * h);
+                const double w = mb.sphere[k].world[n];
+                EXPECT_LE(vel.norm(), F[k] * w * (1 + 1e-6) + 1e-7) << "body " << k << " node " << n;
+                EXPECT_LE(std::abs(vel.z()), G[k] * w * (1 + 1e-6) + 1e-7) << "floor, body " << k << " node " << n;
+                ++checked;
+                for (int ka = 0; ka < std::min(k, 8); ++ka) {  // b = k is the later body
+                  const int cb = k == kToolBody ? 7 : k;
+                  if (ka >= cb) continue;
+                  double bound = (cb == 4 ? 0.0 : Q[cb]) * mb.sphere[k].axis[n];
+                  for (int m = ka + 1; m < cb; ++m) bound += Q[m] * (m <= 3 ? mb.sphere[k].s[n] : mb.sphere[k].w[n]);
+                  const Pose A0 = inverse(pa.body[ka]), A1 = inverse(pb.body[ka]);
+                  const Vec3 xa = A0.R * (pa.body[k].R * x + pa.body[k].p) + A0.p, xb = A1.R * (pb.body[k].R * x + pb.body[k].p) + A1.p;
+                  EXPECT_LE((xb - xa).norm() / (2 * h), bound * (1 + 1e-6) + 1e-7) << ka << "-" << k << " node " << n;
+                  ++checked;
+                }
+              }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000);
+}
+
+// in_collision() (sphere-cover rejects, the hint, then FCL) gives FCL's
+// answer: random joint vectors, with and without padding.
+TEST(Clearance, InCollisionIsFclsAnswer) {
+  const Robot& r = iiwa7();
+  for (double pad : {0.0, 0.01}) {
+    Environment env = three_obstacles(0.0);
+    env.padding_m = pad;
+    const CollisionScene s = make_scene(r, builtin_collision_model(r, 0.02), env);
+    std::mt19937_64 rng(42);
+    int hits = 0, n = 0, hint = -1;
+    for (int t = 0; t < (pad > 0 ? 200 : 1500); ++t, ++n) {
+      const Joints q = test::random_q_within(r, rng);
+      int pa = -1, pb = -1;
+      const bool fast = in_collision(s, q, &pa, &hint), ref = fcl_in_collision(s, q, &pb);
+      EXPECT_EQ(fast, ref) << "t " << t << " pad " << pad;
+      hits += ref;
+      if (fast && ref) {
+        // Both name a pair that collides (perhaps not the same one).
+        EXPECT_TRUE(pad > 0 ? pair_distance(s, s.pairs[pa], part_poses(s, q)) <= pad : pair_collides(s, s.pairs[pa], part_poses(s, q)));
+      }
+    }
+    EXPECT_GT(hits, n / 10) << pad;
+    EXPECT_LT(hits, n - n / 10) << pad;
+  }
+}
+
 // A sphere on the elbow circle: with the arm reduced to a ball of radius ρ
 // at the elbow E (body 3's origin), the ball touches an obstacle sphere of
 // radius R centred on E(ψc) exactly where 2 r_e sin(|ψ − ψc| / 2) = R + ρ,
@@ -327,7 +468,7 @@ struct SamplingStats {
 // `end` with FCL collision tests to 1e-7 rad.
 void check_boundary(const CollisionScene& s, const SwivelForms& f, int gc, double end, double dir, double fine_deg, SamplingStats& st) {
   const double step = fine_deg * kPi / 180;
-  auto hit = [&](double psi) { return in_collision(s, joints_at(s.robot, f, psi, gc).q); };
+  auto hit = [&](double psi) { return fcl_in_collision(s, joints_at(s.robot, f, psi, gc).q); };
   ++st.boundaries;
   double first = std::nan("");
   for (double t = step * 0.5; t <= kPi / 180; t += step) {
@@ -388,7 +529,7 @@ SamplingStats dense_sampling(const CollisionScene& s, int poses, double step_deg
         for (double psi = iv.lo; psi <= iv.hi; psi += step_deg * kPi / 180) {
           if (!contains(a.free, psi)) continue;
           ++st.samples;
-          if (in_collision(s, joints_at(r, f, psi, gc).q)) ++st.unsound;
+          if (fcl_in_collision(s, joints_at(r, f, psi, gc).q)) ++st.unsound;
         }
       for (const Interval& iv : a.free) {
         // Fine samples inside the free arc near its ends.
@@ -396,11 +537,11 @@ SamplingStats dense_sampling(const CollisionScene& s, int poses, double step_deg
           for (double psi : {iv.lo + t, iv.hi - t}) {
             if (!iv.contains(psi)) continue;
             ++st.samples;
-            if (in_collision(s, joints_at(r, f, psi, gc).q)) ++st.unsound;
+            if (fcl_in_collision(s, joints_at(r, f, psi, gc).q)) ++st.unsound;
           }
         for (double psi : {iv.lo, iv.hi}) {
           ++st.samples;
-          if (in_collision(s, joints_at(r, f, psi, gc).q)) ++st.unsound;
+          if (fcl_in_collision(s, joints_at(r, f, psi, gc).q)) ++st.unsound;
         }
         // Ends that are collision boundaries, not limit-arc ends.
         bool lo_is_limit = false, hi_is_limit = false;
