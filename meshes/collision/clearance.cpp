@@ -1,6 +1,9 @@
 #include "meshes/collision/clearance.hpp"
 
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/detail/gjk_solver_indep.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -42,6 +45,60 @@ double floor_distance(const ScenePart& part, const Pose& T, double floor_z) {
   return lowest - floor_z;
 }
 
+// A robot part made of meshes against one cylinder or sphere obstacle: the
+// exact distance, by branch and bound over the part's sphere cover — a node
+// whose ball is farther from the solid than the best triangle so far is
+// skipped — and FCL's GJK of the solid against each remaining triangle
+// (closed form for the sphere). FCL's own mesh–shape traversal bounds its
+// OBBRSS nodes by GJK too and is ~10× slower near a contact. NaN when the
+// pair is not of that kind.
+double cover_primitive_distance(const ScenePart& A, const Pose& Ta, const ScenePart& B) {
+  if (B.body >= 0 || B.floor || B.shapes.size() != 1 || A.cover.empty()) return std::nan("");
+  const CollisionShape& sh = B.shapes[0];
+  if (sh.kind != CollisionShape::Kind::Cylinder && sh.kind != CollisionShape::Kind::Sphere) return std::nan("");
+  for (const CoverNode& n : A.cover)
+    if (n.children == 0 && n.primitive >= 0) return std::nan("");
+  // Everything in A's frame: the solid at Ta⁻¹·pose.
+  const Pose rel = compose(inverse(Ta), sh.offset);
+  const fcl::Transform3d tf = to_fcl(rel);
+  fcl::detail::GJKSolver_indep<double> solver;
+  solver.gjk_tolerance = 1e-9;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, int>> stack{{0.0, 0}};
+  while (!stack.empty()) {
+    const auto [lb_parent, n] = stack.back();
+    stack.pop_back();
+    if (lb_parent >= best) continue;
+    const CoverNode& node = A.cover[n];
+    if (node.children == 0) {
+      for (int t = node.first_triangle; t < node.first_triangle + node.triangles; ++t) {
+        const Triangle3& tri = A.cover_triangles[t];
+        // The triangle's ball first: a lower bound; its vertices' distances: upper bounds of the pair's.
+        const Vec3 c = (tri[0] + tri[1] + tri[2]) / 3.0;
+        const double r = std::max({(tri[0] - c).norm(), (tri[1] - c).norm(), (tri[2] - c).norm()}) + 1e-12;
+        if (ball_primitive_distance(c, r, sh, rel) >= best) continue;
+        for (const Vec3& v : tri) best = std::min(best, std::max(0.0, ball_primitive_distance(v, 0.0, sh, rel)));
+        if (ball_primitive_distance(c, r, sh, rel) >= best) continue;
+        double d = 0;
+        const bool apart = sh.kind == CollisionShape::Kind::Cylinder
+                               ? solver.shapeTriangleDistance(static_cast<const fcl::Cylinderd&>(*sh.geometry), tf, tri[0], tri[1], tri[2], &d)
+                               : solver.shapeTriangleDistance(static_cast<const fcl::Sphered&>(*sh.geometry), tf, tri[0], tri[1], tri[2], &d);
+        if (!apart) return 0.0;  // they intersect
+        best = std::min(best, d);
+      }
+      continue;
+    }
+    // Children nearest first (pushed last).
+    std::vector<std::pair<double, int>> kids;
+    for (int c = node.first_child; c < node.first_child + node.children; ++c)
+      kids.push_back({ball_primitive_distance(A.cover[c].sphere.centre, A.cover[c].sphere.radius, sh, rel), c});
+    std::sort(kids.begin(), kids.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (const auto& k : kids)
+      if (k.first < best) stack.push_back(k);
+  }
+  return best;
+}
+
 }  // namespace
 
 PartPoses part_poses(const CollisionScene& scene, const Joints& q) {
@@ -52,11 +109,17 @@ PartPoses part_poses(const CollisionScene& scene, const Joints& q) {
   return p;
 }
 
-double pair_distance(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double enough, double rel_err) {
+namespace {
+
+double distance(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double enough, double rel_err, bool covers) {
   const ScenePart& A = scene.parts[pair.a];
   const ScenePart& B = scene.parts[pair.b];
   const Pose Ta = pose_of(A, poses);
   if (B.floor) return floor_distance(A, Ta, *scene.env.floor_z_m);
+  if (covers) {
+    const double by_cover = cover_primitive_distance(A, Ta, B);
+    if (!std::isnan(by_cover)) return by_cover;
+  }
   const Pose Tb = pose_of(B, poses);
   double best = std::numeric_limits<double>::infinity();
   fcl::DistanceRequestd req;
@@ -90,6 +153,16 @@ double pair_distance(const CollisionScene& scene, const CheckedPair& pair, const
       best = std::min(best, std::max(d, lower));
     }
   return best;
+}
+
+}  // namespace
+
+double pair_distance(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double enough, double rel_err) {
+  return distance(scene, pair, poses, enough, rel_err, true);
+}
+
+double fcl_pair_distance(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses) {
+  return distance(scene, pair, poses, std::numeric_limits<double>::infinity(), 0.0, false);
 }
 
 bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses) {
@@ -139,7 +212,7 @@ Clearance clearance(const CollisionScene& scene, const Joints& q) {
 bool fcl_in_collision(const CollisionScene& scene, const Joints& q, int* pair) {
   const PartPoses poses = part_poses(scene, q);
   for (size_t i = 0; i < scene.pairs.size(); ++i) {
-    const bool hit = scene.env.padding_m > 0 ? pair_distance(scene, scene.pairs[i], poses) <= scene.env.padding_m
+    const bool hit = scene.env.padding_m > 0 ? fcl_pair_distance(scene, scene.pairs[i], poses) <= scene.env.padding_m
                                              : pair_collides(scene, scene.pairs[i], poses);
     if (hit) {
       if (pair) *pair = static_cast<int>(i);

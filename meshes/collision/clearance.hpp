@@ -28,6 +28,9 @@ PartPoses part_poses(const CollisionScene& scene, const Joints& q);
 // that this is the only test), and pair_distance returns that lower bound.
 double pair_distance(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses,
                      double enough = std::numeric_limits<double>::infinity(), double rel_err = 0.0);
+// The same by FCL alone (no cover), for meshes against cylinders and
+// spheres too: the reference the tests compare pair_distance with.
+double fcl_pair_distance(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
 // FCL's collision test of a pair (the floor as a 100 m FCL box below floor_z): the
 // sampling reference, independent of pair_distance.
 bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);

@@ -54,7 +54,7 @@ CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment 
     s.parts.push_back(std::move(p));
   }
 
-  for (ScenePart& p : s.parts) p.cover = sphere_tree(p.shapes, cover_cell_m);
+  for (ScenePart& p : s.parts) p.cover = sphere_tree(p.shapes, cover_cell_m, &p.cover_triangles);
   // Lever arms (in each body's frame, from the zero pose: joint c's axis and
   // origin are fixed in body c's frame).
   {

@@ -262,6 +262,13 @@ struct Marcher {
     if (!floor) {
       double lb = kInf, ub = kInf;
       for (const Entry& e : entries) lb = std::min(lb, e.D), ub = std::min(ub, e.D + e.span);
+      // The covers may touch: FCL's collision test first (it stops at the
+      // first contact, where a distance of overlapping meshes and primitives
+      // is the slowest query of all).
+      if (!(lb > 0) && scene.env.padding_m == 0) {
+        ++queries;
+        if (pair_collides(scene, p, poses)) return false;
+      }
       if (lb > 0) {
         const double r_cheap = radius(i, psi, entries);
         best = entries;  // the most an exact distance could give

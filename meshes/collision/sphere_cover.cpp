@@ -7,11 +7,20 @@
 
 namespace swivel {
 
-std::vector<CoverSphere> sphere_cover(const std::vector<CollisionShape>& shapes, double cell_m) {
-  std::vector<CoverSphere> out;
-  for (const CollisionShape& s : shapes) {
+namespace {
+
+struct Leaf {
+  CoverSphere sphere;
+  std::vector<Triangle3> triangles;  // in the part's frame
+  int primitive = -1;
+};
+
+std::vector<Leaf> leaves_of(const std::vector<CollisionShape>& shapes, double cell_m) {
+  std::vector<Leaf> out;
+  for (size_t si = 0; si < shapes.size(); ++si) {
+    const CollisionShape& s = shapes[si];
     if (s.kind != CollisionShape::Kind::Mesh || s.triangles.empty()) {
-      out.push_back({s.centre, s.bound_radius});  // finish_shape(): contains the primitive
+      out.push_back({{s.centre, s.bound_radius}, {}, static_cast<int>(si)});  // finish_shape(): contains the primitive
       continue;
     }
     // Group the triangles by the cell of their centroid; each group's sphere
@@ -25,15 +34,27 @@ std::vector<CoverSphere> sphere_cover(const std::vector<CollisionShape>& shapes,
       v.insert(v.end(), t.begin(), t.end());
     }
     for (const auto& [key, idx] : cells) {
+      Leaf leaf;
       Eigen::AlignedBox3d box;
       for (uint32_t i : idx) box.extend(s.offset.R * s.vertices[i] + s.offset.p);
-      CoverSphere c;
+      CoverSphere& c = leaf.sphere;
       c.centre = box.center();
       for (uint32_t i : idx) c.radius = std::max(c.radius, (s.offset.R * s.vertices[i] + s.offset.p - c.centre).norm());
       c.radius += 1e-9;  // rounding of the transformed vertices
-      out.push_back(c);
+      for (size_t t = 0; t + 2 < idx.size(); t += 3)
+        leaf.triangles.push_back({s.offset.R * s.vertices[idx[t]] + s.offset.p, s.offset.R * s.vertices[idx[t + 1]] + s.offset.p,
+                                  s.offset.R * s.vertices[idx[t + 2]] + s.offset.p});
+      out.push_back(std::move(leaf));
     }
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<CoverSphere> sphere_cover(const std::vector<CollisionShape>& shapes, double cell_m) {
+  std::vector<CoverSphere> out;
+  for (const Leaf& l : leaves_of(shapes, cell_m)) out.push_back(l.sphere);
   return out;
 }
 
@@ -52,8 +73,10 @@ CoverSphere enclosing(const std::vector<CoverSphere>& v, size_t b, size_t e) {
 
 }  // namespace
 
-std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, double leaf_cell_m) {
-  const std::vector<CoverSphere> leaves = sphere_cover(shapes, leaf_cell_m);
+std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, double leaf_cell_m, std::vector<Triangle3>* triangles) {
+  const std::vector<Leaf> leaf_list = leaves_of(shapes, leaf_cell_m);
+  std::vector<CoverSphere> leaves;
+  for (const Leaf& l : leaf_list) leaves.push_back(l.sphere);
   std::vector<CoverNode> nodes;
   if (leaves.empty()) return nodes;
   // Group the leaves by the coarse cell of their centres.
@@ -64,10 +87,11 @@ std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, do
     groups[{std::lround(std::floor(c.x() / cell)), std::lround(std::floor(c.y() / cell)), std::lround(std::floor(c.z() / cell))}].push_back(i);
   }
   std::vector<CoverSphere> ordered;  // leaves, group by group
+  std::vector<size_t> order;
   std::vector<std::pair<size_t, size_t>> ranges;
   for (const auto& [key, idx] : groups) {
     const size_t b = ordered.size();
-    for (size_t i : idx) ordered.push_back(leaves[i]);
+    for (size_t i : idx) ordered.push_back(leaves[i]), order.push_back(i);
     ranges.emplace_back(b, ordered.size());
   }
   const int n_mid = static_cast<int>(ranges.size());
@@ -81,7 +105,17 @@ std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, do
     m.first_child = 1 + n_mid + static_cast<int>(ranges[g].first);
     m.children = static_cast<int>(ranges[g].second - ranges[g].first);
   }
-  for (size_t i = 0; i < ordered.size(); ++i) nodes[1 + n_mid + i].sphere = ordered[i];
+  for (size_t i = 0; i < ordered.size(); ++i) {
+    CoverNode& leaf = nodes[1 + n_mid + i];
+    const Leaf& l = leaf_list[order[i]];
+    leaf.sphere = ordered[i];
+    leaf.primitive = l.primitive;
+    if (triangles) {
+      leaf.first_triangle = static_cast<int>(triangles->size());
+      leaf.triangles = static_cast<int>(l.triangles.size());
+      triangles->insert(triangles->end(), l.triangles.begin(), l.triangles.end());
+    }
+  }
   // A root or a group of one sphere is that sphere: keep the tighter one.
   for (CoverNode& n : nodes)
     if (n.children == 1) n.sphere = nodes[n.first_child].sphere;

@@ -10,6 +10,7 @@
 //    instead of the whole body's.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "meshes/collision/collision_model.hpp"
@@ -31,8 +32,14 @@ std::vector<CoverSphere> sphere_cover(const std::vector<CollisionShape>& shapes,
 struct CoverNode {
   CoverSphere sphere;
   int first_child = 0, children = 0;  // children are nodes [first_child, first_child + children)
+  // Leaves of meshes: their triangles, [first_triangle, first_triangle + triangles) of `triangles`
+  // below; a leaf of a primitive has none (`primitive` is its shape's index).
+  int first_triangle = 0, triangles = 0, primitive = -1;
 };
-std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, double leaf_cell_m);
+using Triangle3 = std::array<Vec3, 3>;
+// With `triangles`, the mesh triangles (in the part's frame), leaf by leaf.
+std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, double leaf_cell_m,
+                                   std::vector<Triangle3>* triangles = nullptr);
 
 // A lower bound on the distance from the ball (centre c, radius r; base
 // frame) to a solid primitive obstacle `s` posed by `shape_to_base` (box,

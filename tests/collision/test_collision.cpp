@@ -239,8 +239,9 @@ TEST(SphereCover, ContainsTheGeometry) {
     // Every node's sphere contains the leaf spheres below it.
     std::function<void(size_t, int)> below = [&](size_t n, int c) {
       const CoverNode& child = p.cover[c];
-      if (child.children == 0)
+      if (child.children == 0) {
         EXPECT_LE((child.sphere.centre - p.cover[n].sphere.centre).norm() + child.sphere.radius, p.cover[n].sphere.radius + 1e-12) << k;
+      }
       for (int g = child.first_child; g < child.first_child + child.children; ++g) below(n, g);
     };
     for (size_t n = 0; n < p.cover.size(); ++n)
@@ -339,6 +340,32 @@ TEST(MotionBound, LocalLeversBoundFiniteDifferenceSpeeds) {
     }
   }
   EXPECT_GT(checked, 100000);
+}
+
+// The distance of a mesh part to a cylinder or sphere obstacle (branch and
+// bound over the cover, GJK per remaining triangle) is FCL's own.
+TEST(Clearance, CoverPrimitiveDistanceIsFcls) {
+  const Robot& r = iiwa7();
+  const CollisionScene s = make_scene(r, builtin_collision_model(r, 0.02), three_obstacles(0.0));
+  std::mt19937_64 rng(3);
+  int compared = 0, touching = 0;
+  for (int t = 0; t < 300; ++t) {
+    const PartPoses poses = part_poses(s, test::random_q_within(r, rng));
+    for (const CheckedPair& p : s.pairs) {
+      const std::string& b = s.name(p.b);
+      if (b != "post" && b != "lamp") continue;
+      const double mine = pair_distance(s, p, poses), fcl = fcl_pair_distance(s, p, poses);
+      if (fcl <= 0) {
+        ++touching;
+        EXPECT_LE(mine, 1e-9) << s.name(p.a) << " " << b;
+      } else {
+        EXPECT_NEAR(mine, fcl, 1e-7) << s.name(p.a) << " " << b;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 3000);
+  EXPECT_GT(touching, 10);
 }
 
 // in_collision() (sphere-cover rejects, the hint, then FCL) gives FCL's
