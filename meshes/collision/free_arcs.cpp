@@ -1,16 +1,21 @@
 // The certified march (docs/collision.md, "Algorithm"). Within each
 // joint-limit interval [lo, hi] of a configuration, from lo upwards:
-//  - at ψ₀, every checked pair whose certificate does not cover ψ₀ gets an
-//    exact distance d (FCL), and, when d' = d − padding − ε > 0, the
-//    certificate |ψ − ψ₀| ≤ r with r·(V_a(r) + V_b(r)) ≤ d' (motion_bound.hpp):
-//    the pair cannot close d' within r. ψ₀ is free when every pair is
-//    certified there; the march moves to the nearest certificate end.
+//  - at ψ₀, every checked pair whose certificate does not cover ψ₀ is
+//    queried: its sphere covers give node pairs (i, j) with lower bounds
+//    D_ij and local lever arms (docs/collision.md, "Local levers and cheap
+//    lower bounds"); the certificate |ψ − ψ₀| ≤ r needs r·V_ij(r) ≤ D_ij −
+//    padding − ε for every node pair (motion_bound.hpp). The covers alone
+//    are taken when their window is at least cheap_ratio of the best any
+//    exact distance could give; else FCL's collision test (where the covers
+//    may touch) and distance d raise every D_ij to at least d. ψ₀ is free
+//    when every pair is certified there; the march moves to the nearest
+//    certificate end.
 //  - when the steps shrink below tolerance/4 (a contact ahead), it probes
 //    tolerance/2 ahead: a collision there starts a blocked arc, found to end
 //    by steps of blocked_step_rad and bisection to tolerance/4.
 // Only certified windows are reported free; whatever is not covered is
 // blocked. Pairs between parts that do not move with ψ (base, flange, tool,
-// obstacles) get one query per configuration.
+// obstacles; link 1 against the floor) get one query per configuration.
 #include "meshes/collision/free_arcs.hpp"
 
 #include <algorithm>

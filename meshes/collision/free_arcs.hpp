@@ -54,7 +54,7 @@ struct FreeArcOptions {
   double distance_slack_m = 1e-6;       // subtracted from every FCL distance (GJK and rounding)
   // A certificate from the sphere covers alone is taken when its radius is
   // at least this share of the largest one an exact distance could give.
-  double cheap_ratio = 0.5;
+  double cheap_ratio = 0.2;
   std::string joints = "all";           // which joint-limit arcs (analysis/redundancy/arcs.hpp select())
 };
 
