@@ -246,8 +246,11 @@ struct CoverTest {
     return (ca - centre(b, Tb, nb)).norm() - ra - b.cover[nb].sphere.radius;
   }
 
+  mutable int budget = 48;  // node pairs visited before leaving the pair to FCL
+
   // Every leaf pair below (na, nb) farther apart than gap (pruned where a node pair already is).
   bool apart(int na, int nb) const {
+    if (--budget < 0) return false;
     if (lower(na, nb) > gap) return true;
     const CoverNode& A = a.cover[na];
     const int kb = nb < 0 ? 0 : b.cover[nb].children;
@@ -271,7 +274,7 @@ bool covers_apart(const CollisionScene& scene, const CheckedPair& pair, const Pa
   if (A.cover.empty()) return true;  // no geometry
   bool b_tree = !B.floor && !B.cover.empty();
   if (b_tree && B.body < 0) b_tree = std::any_of(B.shapes.begin(), B.shapes.end(), [](const CollisionShape& s) { return s.kind == CollisionShape::Kind::Mesh; });
-  CoverTest t{A, B, pose_of(A, poses), pose_of(B, poses), gap, b_tree, B.floor ? *scene.env.floor_z_m : 0.0};
+  CoverTest t{A, B, pose_of(A, poses), pose_of(B, poses), gap, b_tree, B.floor ? *scene.env.floor_z_m : 0.0, 48};
   return t.apart(0, b_tree ? 0 : -1);
 }
 
