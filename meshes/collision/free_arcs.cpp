@@ -221,8 +221,11 @@ struct Marcher {
     entries.clear();
     const CheckedPair& p = scene.pairs[i];
     const ScenePart &pa = scene.parts[p.a], &pb = scene.parts[p.b];
-    const bool b_tree = !pb.floor && !pb.cover.empty() &&
-                        std::any_of(pb.shapes.begin(), pb.shapes.end(), [](const CollisionShape& s) { return s.kind == CollisionShape::Kind::Mesh; });
+    // b's own cover for robot parts and mesh obstacles; primitive obstacles and the floor by their exact solids.
+    const bool b_tree = pb.body >= 0 ? !pb.cover.empty()
+                                     : !pb.floor && std::any_of(pb.shapes.begin(), pb.shapes.end(), [](const CollisionShape& s) {
+                                         return s.kind == CollisionShape::Kind::Mesh;
+                                       });
     if (pa.cover.empty()) return;
     const Fac f0 = factors(i, psi, 0);
     auto key = [&](const Entry& e) { return e.D / speed(e, f0); };

@@ -444,6 +444,49 @@ TEST(FreeArcs, SphereOnTheElbowCircleBlocksTheArcByHand) {
   }
 }
 
+// Self-collision of two robot parts made of primitives only (a ball on the
+// base, a ball on the elbow): the certified arcs against FCL's sampling.
+TEST(FreeArcs, PrimitiveLinkPairsAgainstSampling) {
+  const Robot& r = iiwa7();
+  CollisionModel model;
+  for (int k = 0; k < 9; ++k) model.bodies[k].name = k < 8 ? "link_" + std::to_string(k) : "tool";
+  auto ball = [](double radius, const Vec3& at) {
+    CollisionShape b;
+    b.kind = CollisionShape::Kind::Sphere;
+    b.radius = radius;
+    b.offset.p = at;
+    finish_shape(b);
+    return b;
+  };
+  model.bodies[0].shapes.push_back(ball(0.2, Vec3(0.35, 0.0, 0.35)));
+  model.bodies[4].shapes.push_back(ball(0.06, Vec3::Zero()));
+  for (int k : {0, 4}) model.bodies[k].body = k;
+  Environment env;  // self-collision only
+  const CollisionScene s = make_scene(r, model, env);
+  ASSERT_EQ(s.pairs.size(), 1u);
+  std::mt19937_64 rng(4);
+  int blocked = 0;
+  long samples = 0;
+  for (int pose = 0; pose < 40; ++pose) {
+    const Joints q0 = test::random_q_within(r, rng, 0.1);
+    const SwivelForms f = swivel_forms(r, flange_pose(r, q0));
+    if (f.reach != Reach::Ok) continue;
+    const int gc = gc_of(q0);
+    const CollisionArcs a = configuration_free_arcs(s, f, full_circle(), gc);
+    blocked += !a.collisions.empty();
+    for (double psi = -kPi; psi < kPi; psi += 0.25 * kPi / 180) {
+      const IkSolution sol = joints_at(r, f, psi, gc);
+      if (sol.singular) continue;
+      ++samples;
+      if (contains(a.free, psi)) {
+        EXPECT_FALSE(fcl_in_collision(s, sol.q)) << "pose " << pose << " psi " << psi;
+      }
+    }
+  }
+  EXPECT_GT(blocked, 3);
+  EXPECT_GT(samples, 10000);
+}
+
 // Obstacles never meet link 0; allowed contacts are not checked.
 TEST(FreeArcs, LinkZeroAndAllowedContacts) {
   const Robot& r = iiwa7();
