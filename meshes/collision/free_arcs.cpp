@@ -228,7 +228,10 @@ struct Marcher {
                                        });
     if (pa.cover.empty()) return;
     const Fac f0 = factors(i, psi, 0);
-    auto key = [&](const Entry& e) { return e.D / speed(e, f0); };
+    auto key = [&](const Entry& e) {
+      const double k = e.D / speed(e, f0);
+      return std::isnan(k) ? -kInf : k;  // 0/0: touching and not moving, the most limiting
+    };
     auto later = [&](const std::pair<double, Entry>& x, const std::pair<double, Entry>& y) { return x.first > y.first; };
     heap.clear();
     heap.push_back({0.0, entry(i, 0, b_tree ? 0 : -1, poses, psi, floor_d)});
