@@ -48,6 +48,7 @@ bool SceneCollision::pair_hit(size_t i, const PartPoses& poses, PartPoses& moved
   const CheckedPair& pair = sc.pairs[i];
   const PartPoses& at = poses_for(pair.b, poses, moved);  // pairs: a is the robot part
   const double within = std::max(min_distance_m, sc.env.padding_m);
+  if (covers_apart(sc, pair, at, within)) return false;  // the sphere covers prove the gap (clearance.hpp)
   if (within > 0) return pair_distance(sc, pair, at, within) <= within;
   return pair_collides(sc, pair, at);
 }
@@ -57,6 +58,12 @@ std::string SceneCollision::pair_name(size_t i) const {
 }
 
 bool SceneCollision::collides(const Joints& q, double min_distance_m, std::string* pair) const {
+  if (!moved_ && min_distance_m <= scene_->env.padding_m) {
+    int at = -1;
+    const bool hit = in_collision(*scene_, q, &at);
+    if (hit && pair) *pair = pair_name(size_t(at));
+    return hit;
+  }
   const PartPoses poses = part_poses(*scene_, q);
   PartPoses moved;
   for (size_t i = 0; i < scene_->pairs.size(); ++i)
