@@ -7,6 +7,8 @@
 #include "analysis/studies/feasibility_map.hpp"
 #include "analysis/studies/placement.hpp"
 #include "analysis/io/study_file.hpp"
+#include "analysis/studies/study_results.hpp"
+#include "meshes/collision/study_environment.hpp"
 
 namespace {
 
@@ -36,5 +38,27 @@ void BM_Seed000Placement51x51(benchmark::State& state) {
   state.counters["cells"] = st.placement_grid.cells();
 }
 BENCHMARK(BM_Seed000Placement51x51)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// The whole shipped study (`swivel study`'s run_study) as the seed poses it
+// (joint limits only) and in its cell (issue 15: table, wall, self-collision,
+// min_condition, plus the joint-limits-only answers it gives beside them).
+void BM_Seed000StudyJointLimitsOnly(benchmark::State& state) {
+  const Study st = as_posed(load_study("seed000"));
+  for (auto _ : state) {
+    const StudyResults r = run_study(st);
+    benchmark::DoNotOptimize(r.maps.some_psi.data());
+  }
+}
+BENCHMARK(BM_Seed000StudyJointLimitsOnly)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+void BM_Seed000StudyInItsCell(benchmark::State& state) {
+  Study st = load_study("seed000");
+  st.collision = study_environment(st);  // the built-in model's collision meshes, once
+  for (auto _ : state) {
+    const StudyResults r = run_study(st);
+    benchmark::DoNotOptimize(r.maps.some_psi.data());
+  }
+}
+BENCHMARK(BM_Seed000StudyInItsCell)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
