@@ -20,10 +20,19 @@ export LSAN_OPTIONS="suppressions=$root/tools/sanitizer/lsan.supp:print_suppress
 # Excluded under ASan, with the reason: each of these test processes runs a
 # whole `swivel report` (both studies, every figure and render: about 15 s
 # in Release, about 7 min under ASan on 2 cores) only to read the PDF's text.
-# Report.DefaultReportIsWrittenWithPagesAndFigures runs the same report
-# under ASan, and Report.BadStudyExitsTwoAndLeavesNoPdf its error path; the
+# Report.BadStudyExitsTwoAndLeavesNoPdf runs its error path under ASan; the
 # Release run (tools/test.sh) runs all of them.
 slow_under_asan='^Report\.(EverySectionTitleIsInTheText|PathArcFiguresAreThereForBothStudies|FindingsCarryTheLibrarysNumbers)$'
+# Also excluded under ASan since the shipped studies run in their cell
+# (issue 15: table, wall, self-collision; ~20 s for seed 000 in Release, the
+# collision tests ~25x slower under ASan): the tests that run the whole seed
+# 000 study (its placement search) to check what they draw or report — the
+# default report, the GUI's click-through and playback, render --study's
+# fallback and path arcs, the seed's claims — and two sampling checks of the
+# study adapter against FCL. Under ASan the same code runs on the small
+# study with a stand-in cell (StudyFeasibility.*) and in the collision tests;
+# the Release run (tools/test.sh) runs all of them.
+slow_under_asan="$slow_under_asan|^(Report\.DefaultReportIsWrittenWithPagesAndFigures|GuiWindow\.AUserClicksThroughEveryPanel|GuiState\.Seed000PlaybackFollowsTheBestPlacement|RenderCli\.(StudyWithoutAPlanAtItsPlacementFallsBackToTheBestPlacement|StudyDrawsPathArcsAtAChosenPathPointWithBothBackends)|Seed000Claims\..*|StudyEnvironment\.(AdapterAnswersAsTheScene|AttachedObstacleFollowsTheMotion))$"
 # Not run under ASan, with the reason: the Python tests load the module into
 # Debian's uninstrumented /usr/bin/python3 (an ASan-built .so cannot load
 # there without preloading the runtime), and the install test builds
@@ -37,7 +46,7 @@ not_under_asan='^(Install\.ExampleBuildsAgainstTheInstalledPackage|python_.*)$'
 # leaves ~5 kB of strdup'ed strings allocated inside the unloaded driver;
 # LSan then sees "<unknown module>" frames only, which no suppression can
 # name (both window runs that end by --screenshot hit it). ASan and UBSan stay on; swivel's own GL code is leak-checked through
-# OSMesa by the render tests, and GuiWindow.AUserClicksThroughEveryPanel passes with LSan on.
+# OSMesa by the render tests (GuiWindow.AUserClicksThroughEveryPanel, LSan-clean, runs in the Release pass only now).
 # EnvironmentCli.GuiScreenshotShowsCollisionsByCause ends its two window runs by --screenshot too.
 gl_window_leak='^(GuiWindow\.(ScreenshotUnderXvfbMatchesTheGolden|StudyStartsAtThePathsFirstPoint)|EnvironmentCli\.GuiScreenshotShowsCollisionsByCause)$'
 cd build-asan
