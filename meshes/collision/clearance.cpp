@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "analysis/kinematics/kinematics.hpp"
+#include "meshes/collision/triangle_distance.hpp"
 
 namespace swivel {
 namespace {
@@ -45,56 +46,82 @@ double floor_distance(const ScenePart& part, const Pose& T, double floor_z) {
   return lowest - floor_z;
 }
 
+// A part covered by mesh leaves only, against one cylinder or sphere obstacle.
+bool by_cover(const ScenePart& A, const ScenePart& B) {
+  if (B.body >= 0 || B.floor || B.shapes.size() != 1 || A.cover.empty()) return false;
+  const CollisionShape::Kind k = B.shapes[0].kind;
+  if (k != CollisionShape::Kind::Cylinder && k != CollisionShape::Kind::Sphere) return false;
+  return std::none_of(A.cover.begin(), A.cover.end(), [](const CoverNode& n) { return n.children == 0 && n.primitive >= 0; });
+}
+
 // A robot part made of meshes against one cylinder or sphere obstacle: the
 // exact distance, by branch and bound over the part's sphere cover — a node
-// whose ball is farther from the solid than the best triangle so far is
-// skipped — and FCL's GJK of the solid against each remaining triangle
-// (closed form for the sphere). FCL's own mesh–shape traversal bounds its
-// OBBRSS nodes by GJK too and is ~10× slower near a contact. NaN when the
-// pair is not of that kind.
-double cover_primitive_distance(const ScenePart& A, const Pose& Ta, const ScenePart& B) {
-  if (B.body >= 0 || B.floor || B.shapes.size() != 1 || A.cover.empty()) return std::nan("");
+// whose ball is farther from the solid than the best triangle so far (or
+// than `prune_above`) is skipped — and the closed-form triangle distances
+// of triangle_distance.hpp for the triangles left (FCL's GJK where the
+// cylinder's nearest point may be on a cap). It returns as soon as a
+// triangle within `stop_at` is found (0: they intersect; a collision test
+// passes its padding). FCL's own mesh–shape traversal bounds its OBBRSS
+// nodes by GJK and is ~100× slower near a contact. NaN when the pair is
+// not of that kind.
+double cover_primitive_distance(const ScenePart& A, const Pose& Ta, const ScenePart& B, double stop_at = 0.0,
+                                double prune_above = std::numeric_limits<double>::infinity()) {
+  if (!by_cover(A, B)) return std::nan("");
   const CollisionShape& sh = B.shapes[0];
-  if (sh.kind != CollisionShape::Kind::Cylinder && sh.kind != CollisionShape::Kind::Sphere) return std::nan("");
-  for (const CoverNode& n : A.cover)
-    if (n.children == 0 && n.primitive >= 0) return std::nan("");
+  const bool cylinder = sh.kind == CollisionShape::Kind::Cylinder;
   // Everything in A's frame: the solid at Ta⁻¹·pose.
   const Pose rel = compose(inverse(Ta), sh.offset);
-  const fcl::Transform3d tf = to_fcl(rel);
-  fcl::detail::GJKSolver_indep<double> solver;
-  solver.gjk_tolerance = 1e-9;
+  const Eigen::Matrix3d to_solid = rel.R.transpose();
   double best = std::numeric_limits<double>::infinity();
-  std::vector<std::pair<double, int>> stack{{0.0, 0}};
+  auto pruned = [&](double lower) { return lower >= best || lower > prune_above; };
+  std::vector<std::pair<double, int>> stack{{-std::numeric_limits<double>::infinity(), 0}};
   while (!stack.empty()) {
     const auto [lb_parent, n] = stack.back();
     stack.pop_back();
-    if (lb_parent >= best) continue;
+    if (pruned(lb_parent)) continue;
     const CoverNode& node = A.cover[n];
     if (node.children == 0) {
       for (int t = node.first_triangle; t < node.first_triangle + node.triangles; ++t) {
         const Triangle3& tri = A.cover_triangles[t];
-        // The triangle's ball first: a lower bound; its vertices' distances: upper bounds of the pair's.
+        // The triangle's ball first: a lower bound.
         const Vec3 c = (tri[0] + tri[1] + tri[2]) / 3.0;
         const double r = std::max({(tri[0] - c).norm(), (tri[1] - c).norm(), (tri[2] - c).norm()}) + 1e-12;
-        if (ball_primitive_distance(c, r, sh, rel) >= best) continue;
-        for (const Vec3& v : tri) best = std::min(best, std::max(0.0, ball_primitive_distance(v, 0.0, sh, rel)));
-        if (ball_primitive_distance(c, r, sh, rel) >= best) continue;
-        double d = 0;
-        const bool apart = sh.kind == CollisionShape::Kind::Cylinder
-                               ? solver.shapeTriangleDistance(static_cast<const fcl::Cylinderd&>(*sh.geometry), tf, tri[0], tri[1], tri[2], &d)
-                               : solver.shapeTriangleDistance(static_cast<const fcl::Sphered&>(*sh.geometry), tf, tri[0], tri[1], tri[2], &d);
-        if (!apart) return 0.0;  // they intersect
-        best = std::min(best, d);
+        if (pruned(ball_primitive_distance(c, r, sh, rel))) continue;
+        double d;
+        if (cylinder) {
+          const Triangle3 local{to_solid * (tri[0] - rel.p), to_solid * (tri[1] - rel.p), to_solid * (tri[2] - rel.p)};
+          const CylinderDistance cd = triangle_cylinder_distance(local, sh.radius, sh.length);
+          d = cd.distance;
+          if (!cd.exact) {  // the nearest point may be on a cap: the capsule's bound, then GJK
+            if (pruned(d)) continue;
+            fcl::detail::GJKSolver_indep<double> solver;
+            solver.gjk_tolerance = 1e-9;
+            const bool apart = solver.shapeTriangleDistance(static_cast<const fcl::Cylinderd&>(*sh.geometry), to_fcl(rel), tri[0],
+                                                            tri[1], tri[2], &d);
+            if (!apart) d = 0;
+          }
+        } else {
+          d = triangle_sphere_distance(tri, rel.p, sh.radius);
+        }
+        best = std::min(best, std::max(d, 0.0));
+        if (best <= stop_at) return best;
       }
       continue;
     }
     // Children nearest first (pushed last).
-    std::vector<std::pair<double, int>> kids;
-    for (int c = node.first_child; c < node.first_child + node.children; ++c)
-      kids.push_back({ball_primitive_distance(A.cover[c].sphere.centre, A.cover[c].sphere.radius, sh, rel), c});
-    std::sort(kids.begin(), kids.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-    for (const auto& k : kids)
-      if (k.first < best) stack.push_back(k);
+    std::array<std::pair<double, int>, 64> kids;
+    int k = 0;
+    for (int c = node.first_child; c < node.first_child + node.children; ++c) {
+      const double lb = ball_primitive_distance(A.cover[c].sphere.centre, A.cover[c].sphere.radius, sh, rel);
+      if (pruned(lb)) continue;
+      if (k == static_cast<int>(kids.size())) {  // more children than the array holds: no ordering for the rest
+        stack.push_back({lb, c});
+        continue;
+      }
+      kids[k++] = {lb, c};
+    }
+    std::sort(kids.begin(), kids.begin() + k, [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (int i = 0; i < k; ++i) stack.push_back(kids[i]);
   }
   return best;
 }
@@ -195,6 +222,20 @@ bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const P
   return false;
 }
 
+bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair) {
+  return by_cover(scene.parts[pair.a], scene.parts[pair.b]);
+}
+
+bool pair_touches(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses) {
+  const double pad = scene.env.padding_m;
+  const ScenePart &A = scene.parts[pair.a], &B = scene.parts[pair.b];
+  if (!B.floor) {
+    const double d = cover_primitive_distance(A, pose_of(A, poses), B, pad, pad);
+    if (!std::isnan(d)) return d <= pad;
+  }
+  return pad > 0 ? pair_distance(scene, pair, poses) <= pad : pair_collides(scene, pair, poses);
+}
+
 Clearance clearance(const CollisionScene& scene, const Joints& q) {
   const PartPoses poses = part_poses(scene, q);
   Clearance c;
@@ -288,7 +329,7 @@ bool in_collision(const CollisionScene& scene, const Joints& q, int* pair, int* 
     if (i < 0 || (k >= 0 && i == first)) continue;
     const CheckedPair& p = scene.pairs[i];
     if (covers_apart(scene, p, poses, pad)) continue;
-    const bool hit = pad > 0 ? pair_distance(scene, p, poses) <= pad : pair_collides(scene, p, poses);
+    const bool hit = pair_touches(scene, p, poses);
     if (hit) {
       if (pair) *pair = i;
       if (hint) *hint = i;

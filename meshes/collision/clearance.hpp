@@ -35,6 +35,16 @@ double fcl_pair_distance(const CollisionScene& scene, const CheckedPair& pair, c
 // sampling reference, independent of pair_distance.
 bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
 
+// True when pair_distance of this pair is exact whatever rel_err (a mesh
+// part against a cylinder or sphere obstacle: the closed-form branch and bound).
+bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair);
+// The exact test "closer than padding" of one pair, cheap where it can be:
+// a mesh part against a cylinder or sphere obstacle by the sphere cover and
+// closed-form triangle distances (triangle_distance.hpp), stopping at the
+// first triangle within padding; other pairs by pair_collides (padding 0)
+// or pair_distance. The tests hold it to FCL's answer.
+bool pair_touches(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
+
 struct Clearance {
   double distance_m = std::numeric_limits<double>::infinity();  // +inf when nothing is checked
   int pair = -1;  // index into scene.pairs of the closest pair

@@ -278,7 +278,7 @@ struct Marcher {
       // is the slowest query of all).
       if (!(lb > 0) && scene.env.padding_m == 0) {
         ++queries;
-        if (pair_collides(scene, p, poses)) return false;
+        if (pair_touches(scene, p, poses)) return false;
       }
       if (lb > 0) {
         const double r_cheap = radius(i, psi, entries);
@@ -292,7 +292,7 @@ struct Marcher {
       }
       d = pair_distance(scene, p, poses, kInf, opt.rel_err);
       ++queries;
-      if (opt.rel_err > 0 && d < opt.exact_below_m + scene.env.padding_m) {  // near: the exact distance
+      if (opt.rel_err > 0 && d < opt.exact_below_m + scene.env.padding_m && !distance_is_exact(scene, p)) {  // near: the exact distance
         d = pair_distance(scene, p, poses);
         ++queries;
       }
@@ -374,7 +374,7 @@ struct Marcher {
     // collision test first.
     if (hint >= 0 && scene.env.padding_m == 0 && !cert[hint].static_pair) {
       ++queries;
-      if (pair_collides(scene, scene.pairs[hint], part_poses(scene, joints_at(scene.robot, forms, psi, gc).q))) {
+      if (pair_touches(scene, scene.pairs[hint], part_poses(scene, joints_at(scene.robot, forms, psi, gc).q))) {
         events.push_back({psi, hint, false});
         return false;
       }
