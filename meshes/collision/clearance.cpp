@@ -222,6 +222,30 @@ bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const P
   return false;
 }
 
+double penetration_depth(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses) {
+  const ScenePart &A = scene.parts[pair.a], &B = scene.parts[pair.b];
+  if (!by_cover(A, B)) return 0;
+  const CollisionShape& sh = B.shapes[0];
+  const Pose rel = compose(inverse(pose_of(A, poses)), sh.offset);  // the solid in A's frame
+  const Eigen::Matrix3d to_solid = rel.R.transpose();
+  // How far a point (in the solid's frame) is inside: its distance to the boundary, ≤ 0 outside.
+  auto depth = [&](const Vec3& x) {
+    if (sh.kind == CollisionShape::Kind::Sphere) return sh.radius - x.norm();
+    return std::min(sh.radius - std::sqrt(x.x() * x.x() + x.y() * x.y()), 0.5 * sh.length - std::abs(x.z()));
+  };
+  double deepest = 0;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const CoverNode& node = A.cover[stack.back()];
+    stack.pop_back();
+    if (!(ball_primitive_distance(node.sphere.centre, node.sphere.radius, sh, rel) < 0)) continue;  // wholly outside
+    for (int c = node.first_child; c < node.first_child + node.children; ++c) stack.push_back(c);
+    for (int t = node.first_triangle; t < node.first_triangle + node.triangles; ++t)
+      for (const Vec3& v : A.cover_triangles[t]) deepest = std::max(deepest, depth(to_solid * (v - rel.p)));
+  }
+  return deepest;
+}
+
 bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair) {
   return by_cover(scene.parts[pair.a], scene.parts[pair.b]);
 }

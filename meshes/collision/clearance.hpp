@@ -35,6 +35,12 @@ double fcl_pair_distance(const CollisionScene& scene, const CheckedPair& pair, c
 // sampling reference, independent of pair_distance.
 bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
 
+// For a mesh part against a cylinder or sphere obstacle: how deep the
+// deepest vertex of the part lies inside the solid (its distance to the
+// solid's boundary; 0 when none is inside or the pair is of another kind).
+// A rigid motion that moves every point less than that keeps the pair in
+// collision.
+double penetration_depth(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
 // True when pair_distance of this pair is exact whatever rel_err (a mesh
 // part against a cylinder or sphere obstacle: the closed-form branch and bound).
 bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair);

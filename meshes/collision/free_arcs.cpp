@@ -40,8 +40,12 @@ struct Marcher {
 
   struct Cert {
     double lo = 1, hi = 0;  // certified free on [lo, hi]; empty when lo > hi
-    bool static_pair = false, static_blocked = false, static_known = false;
+    bool static_pair = false;
   };
+  // Pairs whose distance does not change with ψ nor with the configuration
+  // (parts fixed with the base or the flange, link 1 against the floor):
+  // −1 not known yet, 0 apart, 1 touching; shared by the 8 configurations.
+  std::vector<signed char>& statics;
   std::vector<Cert> cert;
   std::vector<int> moving_body;  // per part: its body index when it moves with ψ, -1 otherwise
 
@@ -53,8 +57,9 @@ struct Marcher {
   std::vector<Event> events;
   int hint = -1;  // the pair that collided last: tried first
 
-  Marcher(const CollisionScene& s, const SwivelForms& f, int g, const FreeArcOptions& o)
-      : scene(s), forms(f), gc(g), opt(o), mb(motion_bound(s, f, g)) {
+  Marcher(const CollisionScene& s, const SwivelForms& f, int g, const FreeArcOptions& o, std::vector<signed char>& st)
+      : scene(s), forms(f), gc(g), opt(o), mb(motion_bound(s, f, g)), statics(st) {
+    statics.resize(s.pairs.size(), -1);
     moving_body.assign(s.parts.size(), -1);
     for (size_t i = 0; i < s.parts.size(); ++i) {
       const int b = s.parts[i].body;
@@ -327,8 +332,8 @@ struct Marcher {
       const int i = k < 0 ? hint : k;
       if (i < 0 || (k >= 0 && i == hint)) continue;
       Cert& c = cert[i];
-      if (c.static_pair && c.static_known) {
-        if (c.static_blocked) {
+      if (c.static_pair && statics[i] >= 0) {
+        if (statics[i] == 1) {
           e.free = false;
           e.colliding = i;
           return e;
@@ -347,8 +352,7 @@ struct Marcher {
       if (c.static_pair) {
         ok = pair_distance(scene, scene.pairs[i], poses) - scene.env.padding_m - opt.distance_slack_m > 0;
         ++queries;
-        c.static_known = true;
-        c.static_blocked = !ok;
+        statics[i] = ok ? 0 : 1;
         r = kWholeCircle;
       } else {
         ok = query(i, psi, poses, r);
@@ -384,11 +388,32 @@ struct Marcher {
     return e.free;
   }
 
+  // A window [ψ, ψ + h] where pair `hint` certainly stays in collision: a
+  // vertex of the moving part at depth p inside a primitive obstacle stays
+  // inside while the part's points move less than p (h·V(h) ≤ p, V the
+  // body's speed bound of motion_bound.hpp); 0 when nothing is known.
+  double stays_blocked(double psi) {
+    if (hint < 0 || cert[hint].static_pair) return 0;
+    const CheckedPair& p = scene.pairs[hint];
+    const int body = moving_body[p.a];
+    if (body < 0 || scene.parts[p.b].body >= 0) return 0;
+    const double depth = penetration_depth(scene, p, part_poses(scene, joints_at(scene.robot, forms, psi, gc).q));
+    if (!(depth > 0)) return 0;
+    double h = depth / mb.speed(body, psi, 0);
+    for (int it = 0; it < 8 && !(h * mb.speed(body, psi, h) <= depth); ++it) h *= 0.5;
+    return h * mb.speed(body, psi, h) <= depth ? h : 0.0;
+  }
+
   // From a blocked ψ, the first free ψ found (≤ hi), or NaN.
   double find_exit(double from, double hi) {
     double a = from;
     for (;;) {
       if (a >= hi) return std::nan("");
+      const double deep = stays_blocked(a);
+      if (deep > opt.blocked_step_rad) {  // in collision all the way: no free gap skipped
+        a += deep;
+        continue;
+      }
       const double b = std::min(a + opt.blocked_step_rad, hi);
       if (!free_at(b)) {
         a = b;
@@ -480,9 +505,16 @@ struct Marcher {
 
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
                                       const FreeArcOptions& options, size_t* queries, size_t* bound_queries) {
+  std::vector<signed char> statics;
+  return configuration_free_arcs(scene, forms, limits, gc, options, statics, queries, bound_queries);
+}
+
+CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
+                                      const FreeArcOptions& options, std::vector<signed char>& statics, size_t* queries,
+                                      size_t* bound_queries) {
   CollisionArcs out;
   out.limits = limits;
-  Marcher m(scene, forms, gc, options);
+  Marcher m(scene, forms, gc, options, statics);
   for (const Interval& iv : limits) m.march(iv.lo, iv.hi, out.free);
   if (queries) *queries += m.queries;
   if (bound_queries) *bound_queries += m.bound_queries;
@@ -523,8 +555,10 @@ FreeArcs free_arcs(const CollisionScene& scene, const SwivelForms& forms, const 
   FreeArcs out;
   out.reach = forms.reach;
   if (forms.reach != Reach::Ok) return out;
+  std::vector<signed char> statics;  // the pairs that do not move, queried once for all 8
   for (int gc = 0; gc < 8; ++gc) {
-    out.gc[gc] = configuration_free_arcs(scene, forms, select(limits.gc[gc], options.joints), gc, options, &out.distance_queries, &out.bound_queries);
+    out.gc[gc] = configuration_free_arcs(scene, forms, select(limits.gc[gc], options.joints), gc, options, statics, &out.distance_queries,
+                                         &out.bound_queries);
     out.union_free = unite(out.union_free, out.gc[gc].free);
   }
   return out;

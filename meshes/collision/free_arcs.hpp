@@ -60,6 +60,12 @@ struct FreeArcOptions {
 
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
                                       const FreeArcOptions& options = {}, size_t* queries = nullptr, size_t* bound_queries = nullptr);
+// The same sharing the answers of the pairs that move neither with ψ nor
+// with the configuration (`statics`, empty at first) with other calls for
+// the same pose.
+CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
+                                      const FreeArcOptions& options, std::vector<signed char>& statics, size_t* queries = nullptr,
+                                      size_t* bound_queries = nullptr);
 FreeArcs free_arcs(const CollisionScene& scene, const SwivelForms& forms, const FeasibleArcs& limits,
                    const FreeArcOptions& options = {});
 

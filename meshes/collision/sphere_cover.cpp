@@ -128,9 +128,9 @@ double ball_primitive_distance(const Vec3& c, double r, const CollisionShape& s,
     case CollisionShape::Kind::Box:  // distance to the solid box: the outside part of |x| − half
       return (x.cwiseAbs() - 0.5 * s.size).cwiseMax(0.0).norm() - r;
     case CollisionShape::Kind::Cylinder: {
-      const double radial = std::max(std::hypot(x.x(), x.y()) - s.radius, 0.0);
+      const double radial = std::max(std::sqrt(x.x() * x.x() + x.y() * x.y()) - s.radius, 0.0);  // sqrt: std::hypot is ~10x slower here
       const double axial = std::max(std::abs(x.z()) - 0.5 * s.length, 0.0);
-      return std::hypot(radial, axial) - r;
+      return std::sqrt(radial * radial + axial * axial) - r;
     }
     case CollisionShape::Kind::Sphere:
       return x.norm() - s.radius - r;
