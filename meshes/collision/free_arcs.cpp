@@ -47,6 +47,7 @@ struct Marcher {
   // −1 not known yet, 0 apart, 1 touching; shared by the 8 configurations.
   std::vector<signed char>& statics;
   std::vector<Cert> cert;
+  std::vector<double> slack;  // per pair
   std::vector<int> moving_body;  // per part: its body index when it moves with ψ, -1 otherwise
 
   struct Event {
@@ -66,6 +67,19 @@ struct Marcher {
       if (b >= 1 && b <= 6) moving_body[i] = b;
     }
     cert.resize(s.pairs.size());
+    // The slack subtracted from a pair's distances. FCL's collide(), the
+    // reference "in collision", runs GJK with a tolerance and calls contact
+    // at distances up to ~1e-6 m (mesh against cylinder: 2.3e-7 m apart by
+    // FCL's own distance and ours); the slack covers it. Only a mesh
+    // against a sphere is in closed form on both sides (FCL's
+    // sphere–triangle test is exact): rounding alone. Near a slow, nearly
+    // tangential approach a slack of 1e-6 m moves the boundary by up to
+    // 3e-4 rad (docs/reliability.md).
+    for (const CheckedPair& p : s.pairs) {
+      const ScenePart& b = s.parts[p.b];
+      const bool exact = distance_is_exact(s, p) && b.shapes[0].kind == CollisionShape::Kind::Sphere;
+      slack.push_back(exact ? o.exact_slack_m : o.distance_slack_m);
+    }
     world_centres.resize(s.parts.size());
     for (size_t i = 0; i < s.pairs.size(); ++i)
       cert[i].static_pair = (moving_body[s.pairs[i].a] < 0 && moving_body[s.pairs[i].b] < 0) ||
@@ -192,7 +206,7 @@ struct Marcher {
     const MotionBound::Levers& La = mb.sphere[pa.body];
     const Vec3& ca = centres(p.a, poses, psi)[na];
     const double ra = pa.cover[na].sphere.radius;
-    const double margin = scene.env.padding_m + opt.distance_slack_m;
+    const double margin = scene.env.padding_m + slack[i];
     Entry e{0, 0, La.world[na], 0, 0, 0, 0};
     e.na = na, e.nb = nb;
     if (nb < 0) {
@@ -265,7 +279,7 @@ struct Marcher {
   // exact distance could give; otherwise FCL's distance of the two parts,
   // a lower bound of every sphere pair's too.
   bool query(int i, double psi, const PartPoses& poses, double& r) {
-    const double margin = scene.env.padding_m + opt.distance_slack_m;
+    const double margin = scene.env.padding_m + slack[i];
     const CheckedPair& p = scene.pairs[i];
     const bool floor = scene.parts[p.b].floor;
     double d = -kInf;
@@ -350,7 +364,7 @@ struct Marcher {
       double r = 0;
       bool ok;
       if (c.static_pair) {
-        ok = pair_distance(scene, scene.pairs[i], poses) - scene.env.padding_m - opt.distance_slack_m > 0;
+        ok = pair_distance(scene, scene.pairs[i], poses) - scene.env.padding_m - slack[i] > 0;
         ++queries;
         statics[i] = ok ? 0 : 1;
         r = kWholeCircle;

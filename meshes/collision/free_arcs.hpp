@@ -52,6 +52,9 @@ struct FreeArcOptions {
   double rel_err = 1.0;
   double exact_below_m = 0.01;
   double distance_slack_m = 1e-6;       // subtracted from every FCL distance (GJK and rounding)
+  // The same where both our distance and FCL's collision test are in
+  // closed form (meshes against spheres).
+  double exact_slack_m = 1e-9;
   // A certificate from the sphere covers alone is taken when its radius is
   // at least this share of the largest one an exact distance could give.
   double cheap_ratio = 0.2;
