@@ -368,6 +368,40 @@ TEST(Clearance, CoverPrimitiveDistanceIsFcls) {
   EXPECT_GT(touching, 10);
 }
 
+// penetration_depth(): the deepest vertex inside the post or the lamp,
+// against every vertex of the part's triangles (no cover pruning), and a
+// positive depth is a collision by FCL.
+TEST(Clearance, PenetrationDepthIsTheDeepestVertex) {
+  const Robot& r = iiwa7();
+  const CollisionScene s = make_scene(r, builtin_collision_model(r, 0.02), three_obstacles(0.0));
+  std::mt19937_64 rng(8);
+  int inside = 0;
+  for (int t = 0; t < 300; ++t) {
+    const PartPoses poses = part_poses(s, test::random_q_within(r, rng));
+    for (const CheckedPair& p : s.pairs) {
+      const ScenePart &A = s.parts[p.a], &B = s.parts[p.b];
+      if (B.name != "post" && B.name != "lamp") continue;
+      const CollisionShape& sh = B.shapes[0];
+      double brute = 0;
+      for (const Triangle3& tri : A.cover_triangles)
+        for (const Vec3& v : tri) {
+          const Vec3 x = sh.offset.R.transpose() * (poses.body[A.body].R * v + poses.body[A.body].p - sh.offset.p);
+          const double d = sh.kind == CollisionShape::Kind::Sphere
+                               ? sh.radius - x.norm()
+                               : std::min(sh.radius - std::hypot(x.x(), x.y()), 0.5 * sh.length - std::abs(x.z()));
+          brute = std::max(brute, d);
+        }
+      const double depth = penetration_depth(s, p, poses);
+      EXPECT_NEAR(depth, brute, 1e-12) << A.name << " " << B.name;
+      if (depth > 1e-6) {
+        ++inside;
+        EXPECT_TRUE(pair_collides(s, p, poses)) << A.name << " " << B.name;
+      }
+    }
+  }
+  EXPECT_GT(inside, 20);
+}
+
 // in_collision() (sphere-cover rejects, the hint, then FCL) gives FCL's
 // answer: random joint vectors, with and without padding.
 TEST(Clearance, InCollisionIsFclsAnswer) {
