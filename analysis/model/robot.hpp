@@ -4,8 +4,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "analysis/core/types.hpp"
+#include "analysis/model/shape_spec.hpp"
 
 namespace swivel {
 
@@ -25,6 +27,9 @@ struct Robot {
   // Flange → tool centre point; identity when the file names no tool.
   Pose tool;
   bool has_tool = false;
+  // The tool's collision shapes, in the flange frame (frame 7); empty when
+  // the robot file gives none (the collision model's body "tool").
+  std::vector<ShapeSpec> tool_shapes;
 };
 
 // True when lower <= q_i <= upper for every joint (limits inclusive).

@@ -19,15 +19,7 @@ std::optional<CollisionScene> CollisionArgs::scene(const Robot& robot) const {
     return std::nullopt;
   }
   Environment env = read_environment(environment);
-  CollisionModel model;
-  if (!urdf.empty()) {
-    UrdfOptions o;
-    o.mesh_root = mesh_root;
-    model = urdf_collision_model(urdf, robot, o);
-  } else {
-    if (!mesh_root.empty()) throw InputError("--mesh-root: only with --urdf");
-    model = builtin_collision_model(robot);
-  }
+  CollisionModel model = collision_model_for(robot, urdf, mesh_root);
   return make_scene(robot, std::move(model), std::move(env));
 }
 

@@ -73,16 +73,9 @@ GuiModel load_model(const std::string& robot_spec, const std::string& study_spec
     m.visual = builtin_iiwa_visual(m.robot);
   }
   if (!environment.empty()) {
-    // As app/cli/collision_args.cpp: the URDF's <collision> geometry with --urdf.
+    // The URDF's <collision> geometry with --urdf, and the robot file's tool.
     Environment env = read_environment(environment);
-    CollisionModel model;
-    if (!urdf.empty()) {
-      UrdfOptions o;
-      o.mesh_root = mesh_root;
-      model = urdf_collision_model(urdf, m.robot, o);
-    } else {
-      model = builtin_collision_model(m.robot);
-    }
+    CollisionModel model = collision_model_for(m.robot, urdf, mesh_root);
     set_collision_scene(m, make_scene(m.robot, std::move(model), std::move(env)));
   } else if (cell && m.profile) {
     // The study's own cell, its path-attached obstacles where the shown plan's path lies.

@@ -32,7 +32,19 @@ joint_stiffness:
     and psi values are what the shipped studies compare.
   values_nm_per_rad: [15000, 15000, 8000, 8000, 4000, 3000, 3000]
 
-# Optional: flange → tool centre point (|x|, |y|, |z| <= 10 m).
+# Optional: flange → tool centre point (|x|, |y|, |z| <= 10 m), and optionally
+# the tool's collision shape in the flange frame (frame 7): one shape or a list,
+# in the environment file's obstacle syntax (docs/collision.md) - box: {size_m:
+# [x, y, z]}, cylinder: {radius_m, length_m} (along local z, centred), sphere:
+# {radius_m}, or mesh: {file, scale} (any assimp format, relative to this file),
+# each with optional position_m and rpy_deg. It collides as the part `tool`
+# (allowed_contacts may name it) with the environment and with links 0..6
+# (not link 7, adjacent; not a link it already touches at q = 0). The shipped
+# robots have no tool (the shipped studies have none).
 # tool:
 #   position_m: [0, 0, 0.05]
 #   rpy_deg: [0, 0, 0]
+#   collision:
+#     cylinder: {radius_m: 0.03, length_m: 0.12}
+#     position_m: [0, 0, 0.06]
+#     rpy_deg: [0, 0, 0]

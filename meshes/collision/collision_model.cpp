@@ -10,6 +10,7 @@
 #include <random>
 
 #include "analysis/core/input_error.hpp"
+#include "analysis/core/one_line.hpp"
 #include "analysis/kinematics/kinematics.hpp"
 #include "meshes/builtin_iiwa.hpp"
 #include "meshes/mesh_import.hpp"
@@ -293,6 +294,58 @@ CollisionModel urdf_collision_model(const std::string& urdf_path, const Robot& r
   for (auto& b : m.bodies)
     for (auto& s : b.shapes) finish_shape(s);
   return m;
+}
+
+CollisionShape collision_shape(const ShapeSpec& spec) {
+  CollisionShape s;
+  s.offset = spec.pose;
+  switch (spec.kind) {
+    case ShapeSpec::Kind::Box:
+      s.kind = CollisionShape::Kind::Box;
+      s.size = spec.size_m;
+      break;
+    case ShapeSpec::Kind::Cylinder:
+      s.kind = CollisionShape::Kind::Cylinder;
+      s.radius = spec.radius_m;
+      s.length = spec.length_m;
+      break;
+    case ShapeSpec::Kind::Sphere:
+      s.kind = CollisionShape::Kind::Sphere;
+      s.radius = spec.radius_m;
+      break;
+    case ShapeSpec::Kind::Mesh: {
+      s.kind = CollisionShape::Kind::Mesh;
+      TriangleMesh m;
+      try {
+        m = import_mesh(spec.mesh_file, Vec3f::Constant(static_cast<float>(spec.mesh_scale))).mesh;
+      } catch (const std::exception& e) {
+        if (dynamic_cast<const InputError*>(&e)) throw;
+        throw InputError(one_line(spec.source_file + ":" + std::to_string(spec.line) + ": " + spec.key + ": cannot read mesh '" +
+                                      one_line(spec.mesh_file, 200) + "' (" + one_line(e.what(), 200) +
+                                      ") (allowed: STL, OBJ, DAE, PLY, ... (assimp))",
+                                  2000));
+      }
+      for (const auto& v : m.positions) s.vertices.push_back(v.cast<double>());
+      s.triangles = m.triangles;
+      break;
+    }
+  }
+  return s;
+}
+
+CollisionModel collision_model_for(const Robot& robot, const std::string& urdf, const std::string& mesh_root) {
+  CollisionModel model;
+  if (!urdf.empty()) {
+    UrdfOptions o;
+    o.mesh_root = mesh_root;
+    model = urdf_collision_model(urdf, robot, o);
+  } else {
+    if (!mesh_root.empty()) throw InputError("--mesh-root: only with --urdf");
+    model = builtin_collision_model(robot);
+  }
+  for (const ShapeSpec& spec : robot.tool_shapes) set_tool(model, collision_shape(spec));
+  if (!robot.tool_shapes.empty()) model.bodies[kToolBody].sources.push_back("robot file tool");
+  return model;
 }
 
 }  // namespace swivel

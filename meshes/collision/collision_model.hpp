@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "analysis/model/robot.hpp"
+#include "analysis/model/shape_spec.hpp"
 #include "meshes/mesh.hpp"
 #include "meshes/urdf.hpp"
 
@@ -88,5 +89,17 @@ CollisionModel urdf_collision_model(const std::string& urdf_path, const Robot& r
 
 // A tool shape in the flange frame (body 7) as the collision model's body 8.
 void set_tool(CollisionModel& model, CollisionShape shape);
+
+// A shape written in a file (analysis/model/shape_spec.hpp) as a collision
+// shape, not yet finished (finish_shape): a mesh file is read here (assimp),
+// InputError "FILE:LINE: KEY: cannot read mesh ..." when it cannot be.
+CollisionShape collision_shape(const ShapeSpec& spec);
+
+// The robot's collision model as every command builds it: with `urdf`
+// non-empty that URDF's <collision> geometry (package:// and relative mesh
+// paths under `mesh_root`), else the built-in model's link shapes; then the
+// robot file's tool shapes (Robot::tool_shapes) as body 8, "tool".
+// InputError "--mesh-root: only with --urdf" for a mesh root without a URDF.
+CollisionModel collision_model_for(const Robot& robot, const std::string& urdf = "", const std::string& mesh_root = "");
 
 }  // namespace swivel

@@ -105,7 +105,10 @@ CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment 
           s.excluded.push_back({a, b, "allowed_contacts"});
           continue;
         }
-        if (pair_distance(s, {a, b}, zero) <= s.env.padding_m) {
+        // FCL's distance of a primitive overlapping a mesh is a tiny positive
+        // number (GJK per triangle stops at ~1e-322), not ≤ 0: its collision
+        // test decides contact, the distance only the padding.
+        if (pair_collides(s, {a, b}, zero) || pair_distance(s, {a, b}, zero) <= s.env.padding_m) {
           s.excluded.push_back({a, b, "touching at q = 0"});
           continue;
         }

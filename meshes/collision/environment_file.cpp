@@ -16,7 +16,7 @@
 
 #include "analysis/core/input_error.hpp"
 #include "analysis/core/one_line.hpp"
-#include "analysis/linalg/rotation.hpp"
+#include "analysis/io/shape_reader.hpp"
 #include "analysis/io/yaml_reader.hpp"
 #include "meshes/collision/environment.hpp"
 #include "meshes/mesh_import.hpp"
@@ -25,7 +25,6 @@ namespace swivel {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDeg = kPi / 180.0;
 
 bool plain_name(const std::string& s) {
   if (s.empty() || s.size() > 64) return false;
@@ -40,79 +39,47 @@ bool boolean(const YamlReader& r, const YAML::Node& n, const std::string& key) {
   return v;
 }
 
-// A length in (0, 100] m.
-double length(const YamlReader& r, const YAML::Node& map, const std::string& where, const char* key) {
-  const std::string k = where + "." + key;
-  const YAML::Node n = r.need(map, where, key);
-  r.positive(n, k);
-  return r.in_range(n, k, 0, 100.0, "0 < value <= 100 m");
-}
-
 Obstacle read_obstacle(const YamlReader& r, const YAML::Node& n, const std::string& where, const fs::path& dir) {
-  r.only_keys(n, where, {"name", "box", "cylinder", "sphere", "mesh", "position_m", "rpy_deg"});
+  std::set<std::string> keys = shape_keys();
+  keys.insert("name");
+  r.only_keys(n, where, keys);
   Obstacle o;
   o.line = n.Mark().line + 1;
   o.name = r.text(r.need(n, where, "name"), where + ".name");
   if (!plain_name(o.name)) r.fail(n["name"], where + ".name", "'" + one_line(o.name, 80) + "' is not a plain name", "letters, digits, _ and -, at most 64");
   if (is_robot_part_name(o.name))
     r.fail(n["name"], where + ".name", "'" + o.name + "' names a part of the robot", "any other name");
-  int shapes = 0;
-  for (const char* s : {"box", "cylinder", "sphere", "mesh"}) shapes += n[s] ? 1 : 0;
-  if (shapes != 1)
-    r.fail(n, where, shapes == 0 ? "no shape given" : "more than one shape given", "exactly one of box, cylinder, sphere, mesh");
-  if (const YAML::Node b = n["box"]) {
-    o.shape = Obstacle::Shape::Box;
-    r.only_keys(b, where + ".box", {"size_m"});
-    o.size_m = r.vector<3>(r.need(b, where + ".box", "size_m"), where + ".box.size_m");
-    for (int i = 0; i < 3; ++i)
-      if (!(o.size_m[i] > 0 && o.size_m[i] <= 100))
-        r.fail(b["size_m"][i], where + ".box.size_m[" + std::to_string(i) + "]", "out of range, got " + b["size_m"][i].Scalar(), "0 < value <= 100 m");
-  } else if (const YAML::Node c = n["cylinder"]) {
-    o.shape = Obstacle::Shape::Cylinder;
-    r.only_keys(c, where + ".cylinder", {"radius_m", "length_m"});
-    o.radius_m = length(r, c, where + ".cylinder", "radius_m");
-    o.length_m = length(r, c, where + ".cylinder", "length_m");
-  } else if (const YAML::Node s = n["sphere"]) {
-    o.shape = Obstacle::Shape::Sphere;
-    r.only_keys(s, where + ".sphere", {"radius_m"});
-    o.radius_m = length(r, s, where + ".sphere", "radius_m");
-  } else {
-    const YAML::Node m = n["mesh"];
-    o.shape = Obstacle::Shape::Mesh;
-    r.only_keys(m, where + ".mesh", {"file", "scale"});
-    const YAML::Node f = r.need(m, where + ".mesh", "file");
-    const std::string name = r.text(f, where + ".mesh.file");
-    if (name.empty()) r.fail(f, where + ".mesh.file", "empty file name", "a mesh file assimp reads (STL, OBJ, DAE, ...)");
-    double scale = 1.0;
-    if (const YAML::Node sc = m["scale"]) {
-      r.positive(sc, where + ".mesh.scale");
-      scale = r.in_range(sc, where + ".mesh.scale", 1e-6, 1e3, "1e-6..1000");
+  // The shape syntax the robot file's tool shares (analysis/io/shape_reader.hpp).
+  const ShapeSpec s = read_shape(r, n, where, dir.string(), "the environment file");
+  o.pose = s.pose;
+  switch (s.kind) {
+    case ShapeSpec::Kind::Box:
+      o.shape = Obstacle::Shape::Box;
+      o.size_m = s.size_m;
+      break;
+    case ShapeSpec::Kind::Cylinder:
+      o.shape = Obstacle::Shape::Cylinder;
+      o.radius_m = s.radius_m;
+      o.length_m = s.length_m;
+      break;
+    case ShapeSpec::Kind::Sphere:
+      o.shape = Obstacle::Shape::Sphere;
+      o.radius_m = s.radius_m;
+      break;
+    case ShapeSpec::Kind::Mesh: {
+      o.shape = Obstacle::Shape::Mesh;
+      o.mesh_file = s.mesh_file;
+      const YAML::Node f = n["mesh"]["file"];
+      try {
+        ImportedMesh im = import_mesh(o.mesh_file, Vec3f::Constant(static_cast<float>(s.mesh_scale)));
+        o.mesh = std::make_shared<const TriangleMesh>(std::move(im.mesh));
+      } catch (const std::exception& e) {
+        if (dynamic_cast<const InputError*>(&e)) throw;
+        r.fail(f, where + ".mesh.file", "cannot read mesh '" + one_line(o.mesh_file, 200) + "' (" + one_line(e.what(), 200) + ")",
+               "STL, OBJ, DAE, PLY, ... (assimp)");
+      }
+      break;
     }
-    fs::path p(name);
-    if (p.is_relative()) p = dir / p;
-    o.mesh_file = p.lexically_normal().string();
-    std::error_code ec;
-    if (!fs::is_regular_file(o.mesh_file, ec))
-      r.fail(f, where + ".mesh.file", "cannot read '" + one_line(o.mesh_file, 200) + "' (no such file)", "a mesh file, relative to the environment file");
-    try {
-      ImportedMesh im = import_mesh(o.mesh_file, Vec3f::Constant(static_cast<float>(scale)));
-      o.mesh = std::make_shared<const TriangleMesh>(std::move(im.mesh));
-    } catch (const std::exception& e) {
-      if (dynamic_cast<const InputError*>(&e)) throw;
-      r.fail(f, where + ".mesh.file", "cannot read mesh '" + one_line(o.mesh_file, 200) + "' (" + one_line(e.what(), 200) + ")",
-             "STL, OBJ, DAE, PLY, ... (assimp)");
-    }
-  }
-  if (const YAML::Node p = n["position_m"]) {
-    o.pose.p = r.vector<3>(p, where + ".position_m");
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(o.pose.p[i]) > 100) r.fail(p[i], where + ".position_m[" + std::to_string(i) + "]", "out of range, got " + p[i].Scalar(), "-100..100 m");
-  }
-  if (const YAML::Node a = n["rpy_deg"]) {
-    const Vec3 rpy = r.vector<3>(a, where + ".rpy_deg");
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(rpy[i]) > 3600) r.fail(a[i], where + ".rpy_deg[" + std::to_string(i) + "]", "out of range, got " + a[i].Scalar(), "-3600..3600 deg");
-    o.pose.R = rotation_from_rpy(rpy * kDeg);
   }
   return o;
 }

@@ -153,14 +153,7 @@ std::shared_ptr<const SceneCollision> study_environment(const Study& st, const s
   } else {
     env = read_environment(st.environment_file);
   }
-  CollisionModel model;
-  if (!urdf.empty()) {
-    UrdfOptions o;
-    o.mesh_root = mesh_root;
-    model = urdf_collision_model(urdf, st.robot, o);
-  } else {
-    model = builtin_collision_model(st.robot);
-  }
+  CollisionModel model = collision_model_for(st.robot, urdf, mesh_root);
   return std::make_shared<SceneCollision>(make_scene(st.robot, std::move(model), std::move(env)), st.path_obstacles);
 }
 

@@ -1,8 +1,10 @@
 // Robot files: the shipped ones, and every kind of error with its line.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
+#include <vector>
 
 #include "analysis/core/input_error.hpp"
 #include "analysis/io/robot_file.hpp"
@@ -115,3 +117,101 @@ TEST(RobotFile, ToolErrors) {
 }
 
 TEST(RobotFile, EmptyFile) { EXPECT_EQ(error_of(""), "r.yaml:1: (file): empty robot file"); }
+
+// The tool's collision shape (issue 15): `tool.collision`, one shape or a
+// list, in the environment file's obstacle syntax, in the flange frame.
+TEST(RobotFile, ToolCollisionShapeOfEveryKind) {
+  const std::string tcp = "tool:\n  position_m: [0, 0, 0.1]\n  rpy_deg: [0, 0, 0]\n";
+  {
+    const Robot r = parse_robot(std::string(kGood) + tcp +
+                                    "  collision:\n    cylinder: {radius_m: 0.03, length_m: 0.12}\n"
+                                    "    position_m: [0, 0, 0.06]\n    rpy_deg: [0, 90, 0]\n",
+                                "r.yaml");
+    ASSERT_EQ(r.tool_shapes.size(), 1u);
+    const ShapeSpec& s = r.tool_shapes[0];
+    EXPECT_EQ(s.kind, ShapeSpec::Kind::Cylinder);
+    EXPECT_DOUBLE_EQ(s.radius_m, 0.03);
+    EXPECT_DOUBLE_EQ(s.length_m, 0.12);
+    EXPECT_DOUBLE_EQ(s.pose.p.z(), 0.06);
+    EXPECT_NEAR(s.pose.R(0, 2), 1.0, 1e-15);  // Ry(90°): local z along flange x
+    EXPECT_NEAR(r.tool.p.z(), 0.1, 1e-15);    // the TCP stays what it was
+  }
+  {
+    const Robot r = parse_robot(std::string(kGood) + tcp + "  collision: {box: {size_m: [0.04, 0.05, 0.06]}}\n", "r.yaml");
+    ASSERT_EQ(r.tool_shapes.size(), 1u);
+    EXPECT_EQ(r.tool_shapes[0].kind, ShapeSpec::Kind::Box);
+    EXPECT_EQ(r.tool_shapes[0].size_m, Vec3(0.04, 0.05, 0.06));
+    EXPECT_TRUE(r.tool_shapes[0].pose.p.isZero(0));
+    EXPECT_TRUE(r.tool_shapes[0].pose.R.isIdentity(0));
+  }
+  {
+    // A list; a mesh file relative to the robot file's folder (it must exist;
+    // it is read by the collision model, not here).
+    const std::string dir = test::temp_path("robot_tool");
+    std::filesystem::create_directories(dir + "/parts");
+    std::ofstream(dir + "/parts/gripper.stl") << "solid x\nendsolid x\n";
+    const Robot r = parse_robot(std::string(kGood) + tcp +
+                                    "  collision:\n"
+                                    "    - {sphere: {radius_m: 0.02}, position_m: [0, 0, 0.1]}\n"
+                                    "    - {mesh: {file: parts/gripper.stl, scale: 0.001}}\n",
+                                dir + "/robot.yaml");
+    ASSERT_EQ(r.tool_shapes.size(), 2u);
+    EXPECT_EQ(r.tool_shapes[0].kind, ShapeSpec::Kind::Sphere);
+    EXPECT_DOUBLE_EQ(r.tool_shapes[0].radius_m, 0.02);
+    EXPECT_DOUBLE_EQ(r.tool_shapes[0].pose.p.z(), 0.1);
+    EXPECT_EQ(r.tool_shapes[1].kind, ShapeSpec::Kind::Mesh);
+    EXPECT_EQ(r.tool_shapes[1].mesh_file, dir + "/parts/gripper.stl");
+    EXPECT_DOUBLE_EQ(r.tool_shapes[1].mesh_scale, 0.001);
+    EXPECT_EQ(r.tool_shapes[1].line, 20);  // where a mesh that cannot be read is reported
+    EXPECT_EQ(r.tool_shapes[1].key, "tool.collision[1].mesh.file");
+    std::filesystem::remove_all(dir);
+  }
+  // Without `collision` the tool has no shape; the shipped robots have none.
+  EXPECT_TRUE(parse_robot(std::string(kGood) + tcp, "r.yaml").tool_shapes.empty());
+  EXPECT_TRUE(load_robot("iiwa7").tool_shapes.empty());
+  EXPECT_TRUE(load_robot("iiwa14").tool_shapes.empty());
+}
+
+TEST(RobotFile, BadToolCollisionIsOneLineWithFileLineKey) {
+  const std::string head = std::string(kGood) + "tool:\n  position_m: [0, 0, 0.1]\n  rpy_deg: [0, 0, 0]\n";  // lines 15..17
+  struct Case {
+    std::string tail, expect;
+  };
+  const std::vector<Case> cases = {
+      {"  collision: {cylinder: {radius_m: 0.03}}\n", R"(^r\.yaml:18: tool\.collision\.cylinder\.length_m: missing$)"},
+      {"  collision: {cylinder: {radius_m: -0.03, length_m: 0.1}}\n",
+       R"(^r\.yaml:18: tool\.collision\.cylinder\.radius_m: must be positive, got -0\.03 \(allowed: > 0\)$)"},
+      {"  collision: {sphere: {radius: 0.03}}\n",
+       R"(^r\.yaml:18: tool\.collision\.sphere\.radius: unknown key \(allowed: radius_m\)$)"},
+      {"  collision: {box: {size_m: [0.1, 0, 0.1]}}\n",
+       R"(^r\.yaml:18: tool\.collision\.box\.size_m\[1\]: out of range, got 0 \(allowed: 0 < value <= 100 m\)$)"},
+      {"  collision: {position_m: [0, 0, 0.1]}\n",
+       R"(^r\.yaml:18: tool\.collision: no shape given \(allowed: exactly one of box, cylinder, sphere, mesh\)$)"},
+      {"  collision: {sphere: {radius_m: 0.1}, box: {size_m: [1, 1, 1]}}\n",
+       R"(^r\.yaml:18: tool\.collision: more than one shape given)"},
+      {"  collision: {sphere: {radius_m: 0.1}, name: gripper}\n",
+       R"(^r\.yaml:18: tool\.collision\.name: unknown key \(allowed: box, cylinder, mesh, position_m, rpy_deg, sphere\)$)"},
+      {"  collision: {sphere: {radius_m: 0.1}, rpy_deg: [0, 0]}\n",
+       R"(^r\.yaml:18: tool\.collision\.rpy_deg: must be a list of 3 numbers$)"},
+      {"  collision: {sphere: {radius_m: 0.1}, position_m: [0, 0, 1e9]}\n",
+       R"(^r\.yaml:18: tool\.collision\.position_m\[2\]: out of range, got 1e9 \(allowed: -100\.\.100 m\)$)"},
+      {"  collision: {mesh: {file: nowhere.stl}}\n",
+       R"(^r\.yaml:18: tool\.collision\.mesh\.file: cannot read 'nowhere\.stl' \(no such file\) \(allowed: a mesh file, relative to the robot file\)$)"},
+      {"  collision: {mesh: {file: a.stl, scale: 0}}\n", R"(^r\.yaml:18: tool\.collision\.mesh\.scale: must be positive)"},
+      {"  collision: gripper\n",
+       R"(^r\.yaml:18: tool\.collision: must be a shape or a list of shapes \(allowed: .*\)$)"},
+      {"  collision: []\n", R"(^r\.yaml:18: tool\.collision: must list 1 to 64 shapes)"},
+      {"  collision:\n    - {sphere: {radius_m: 0.1}}\n    - {sphere: {radius_m: nan}}\n",
+       R"(^r\.yaml:20: tool\.collision\[1\]\.sphere\.radius_m: must be a finite number)"},
+      {"  collisions: {sphere: {radius_m: 0.1}}\n",
+       R"(^r\.yaml:18: tool\.collisions: unknown key \(allowed: collision, position_m, rpy_deg\)$)"},
+  };
+  for (const Case& c : cases) {
+    const std::string msg = error_of(head + c.tail);
+    EXPECT_TRUE(std::regex_search(msg, std::regex(c.expect))) << c.tail << " -> " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+  // The TCP stays required with a collision shape.
+  const std::string msg = error_of(std::string(kGood) + "tool:\n  rpy_deg: [0, 0, 0]\n  collision: {sphere: {radius_m: 0.1}}\n");
+  EXPECT_TRUE(std::regex_search(msg, std::regex(R"(^r\.yaml:1[56]: tool\.position_m: missing$)"))) << msg;
+}

@@ -1,5 +1,5 @@
 # Collision-aware arcs (meshes/collision; docs/collision.md): FCL links only here.
 # Its CLI cases run the swivel executable.
-swivel_module_tests(collision LIBS swivel_collision swivel_io nlohmann_json::nlohmann_json SOURCES test_collision.cpp test_study_environment.cpp)
+swivel_module_tests(collision LIBS swivel_collision swivel_io nlohmann_json::nlohmann_json SOURCES test_collision.cpp test_study_environment.cpp test_tool.cpp)
 target_compile_definitions(swivel_tests_collision PRIVATE SWIVEL_BINARY="$<TARGET_FILE:swivel>")
 add_dependencies(swivel_tests_collision swivel)

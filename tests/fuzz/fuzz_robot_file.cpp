@@ -29,6 +29,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   require((robot.lower_rad.array() < robot.upper_rad.array()).all(), "lower >= upper");
   require(robot.max_speed_rad_s.allFinite() && robot.joint_stiffness_nm_per_rad.allFinite(), "speeds/stiffness not finite");
   require(robot.tool.R.allFinite() && robot.tool.p.allFinite(), "tool not finite");
+  for (const swivel::ShapeSpec& t : robot.tool_shapes) {
+    require(t.pose.R.allFinite() && t.pose.p.allFinite() && t.size_m.allFinite(), "tool shape pose not finite");
+    require(std::isfinite(t.radius_m) && std::isfinite(t.length_m) && t.mesh_scale > 0, "tool shape size not finite");
+  }
 
   // The accepted robot must compute: FK at the middle of the limits, and the
   // arcs of that pose (which is reachable, so some ψ is feasible).
