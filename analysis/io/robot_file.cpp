@@ -12,7 +12,7 @@
 
 #include "analysis/core/input_error.hpp"
 #include "analysis/linalg/rotation.hpp"
-#include "analysis/io/shape_reader.hpp"
+#include "analysis/io/tool_reader.hpp"
 #include "analysis/io/yaml_reader.hpp"
 #include "analysis/io/robot_urdf.hpp"
 
@@ -105,32 +105,7 @@ Robot parse_robot(const std::string& yaml_text, const std::string& file) {
     r.in_range(kv[i], key, 1.0, 1e9, "1..1e9 Nm/rad");
   }
 
-  if (const YAML::Node tool = root["tool"]) {
-    r.only_keys(tool, "tool", {"position_m", "rpy_deg", "collision"});
-    const Vec3 p = r.vector<3>(r.need(tool, "tool", "position_m"), "tool.position_m");
-    if (p.cwiseAbs().maxCoeff() > 10.0) r.fail(tool["position_m"], "tool.position_m", "out of range", "|x|, |y|, |z| <= 10 m");
-    const Vec3 rpy = r.vector<3>(r.need(tool, "tool", "rpy_deg"), "tool.rpy_deg");
-    robot.tool = Pose{rotation_from_rpy(rpy * kDeg), p};
-    robot.has_tool = true;
-    // The tool's collision shape (issue 15), in the flange frame: one shape
-    // or a list of them, in the environment file's obstacle syntax
-    // (analysis/io/shape_reader.hpp); mesh files relative to this file.
-    if (const YAML::Node c = tool["collision"]) {
-      const std::string dir = std::filesystem::path(file).parent_path().string();
-      auto one = [&](const YAML::Node& n, const std::string& where) {
-        r.only_keys(n, where, shape_keys());
-        robot.tool_shapes.push_back(read_shape(r, n, where, dir, "the robot file"));
-      };
-      if (c.IsSequence()) {
-        if (c.size() == 0 || c.size() > 64) r.fail(c, "tool.collision", "must list 1 to 64 shapes", "a shape or a list of 1..64 shapes");
-        for (size_t i = 0; i < c.size(); ++i) one(c[i], "tool.collision[" + std::to_string(i) + "]");
-      } else if (c.IsMap()) {
-        one(c, "tool.collision");
-      } else {
-        r.fail(c, "tool.collision", "must be a shape or a list of shapes", "box, cylinder, sphere, mesh with position_m, rpy_deg");
-      }
-    }
-  }
+  if (const YAML::Node tool = root["tool"]) apply_tool(robot, read_tool(r, tool));  // analysis/io/tool_reader.hpp
   return robot;
 }
 

@@ -6,6 +6,7 @@
 #include "analysis/kinematics/configuration.hpp"
 #include "analysis/io/robot_file.hpp"
 #include "analysis/linalg/rotation.hpp"
+#include "analysis/io/tool_reader.hpp"
 #include "analysis/io/yaml_reader.hpp"
 #include "analysis/io/path_file.hpp"
 
@@ -108,13 +109,9 @@ Study parse_study(const std::string& text, const std::string& file) {
   } catch (const InputError& e) {
     r.fail(rn, "robot", e.what());
   }
-  if (const YAML::Node t = root["tool"]) {
-    r.only_keys(t, "tool", {"position_m", "rpy_deg"});
-    const Vec3 tp = r.vector<3>(r.need(t, "tool", "position_m"), "tool.position_m");
-    if (tp.cwiseAbs().maxCoeff() > 10.0) r.fail(t["position_m"], "tool.position_m", "out of range", "|x|, |y|, |z| <= 10 m");
-    st.robot.tool = Pose{rotation_from_rpy(r.vector<3>(r.need(t, "tool", "rpy_deg"), "tool.rpy_deg") * kDeg), tp};
-    st.robot.has_tool = true;
-  }
+  // The study's tool replaces the robot file's: its TCP and its collision
+  // shape (none without `collision`).
+  if (const YAML::Node t = root["tool"]) apply_tool(st.robot, read_tool(r, t, "the study file"));
 
   // Orientation, then the path.
   const YAML::Node pn = r.need(root, "", "path");

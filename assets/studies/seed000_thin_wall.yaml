@@ -5,7 +5,9 @@
 # swivel study file format (every key is checked; unknown keys are errors):
 #   name, description      text
 #   robot                  iiwa7 | iiwa14 | PATH.yaml (relative to this file)
-#   tool                   optional {position_m: [x,y,z], rpy_deg: [r,p,y]}, flange → TCP
+#   tool                   optional {position_m: [x,y,z], rpy_deg: [r,p,y]}, flange → TCP, and
+#                          optional collision: the tool's shape (as in a robot file); replaces
+#                          the robot file's tool, TCP and shape
 #   path                   type: line      start_m, end_m, points: N | step_m: S
 #                          type: waypoints waypoints_m: [[x,y,z], ...],
 #                                          optional rpy_deg_per_waypoint: [[r,p,y], ...]

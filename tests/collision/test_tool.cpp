@@ -343,6 +343,31 @@ TEST(Tool, StudyCellHasTheRobotFilesTool) {
   EXPECT_TRUE(cell->collides(q, 0, &pair));
   EXPECT_NE(pair.find("tool"), std::string::npos) << pair;
   EXPECT_TRUE(cell->flange_collides(q, 0));  // the tool does not move with ψ
+  // A study's own tool replaces the robot file's: TCP and shape.
+  const std::string own = d.write(
+      "own.yaml", study + "tool:\n  position_m: [0, 0, 0.2]\n  rpy_deg: [0, 0, 0]\n"
+                          "  collision: {sphere: {radius_m: 0.05}, position_m: [0, 0, 0.2]}\n");
+  Study so = load_study(own);
+  ASSERT_EQ(so.robot.tool_shapes.size(), 1u);
+  EXPECT_EQ(so.robot.tool_shapes[0].kind, ShapeSpec::Kind::Sphere);
+  EXPECT_NEAR(so.robot.tool.p.z(), 0.2, 1e-15);
+  const auto own_cell = study_environment(so);
+  std::string own_pair;
+  EXPECT_TRUE(own_cell->collides(q, 0, &own_pair));  // the ball reaches z = 0.10 − 0.2 + 0.05 < 0
+  EXPECT_NE(own_pair.find("tool"), std::string::npos) << own_pair;
+  Study tcp_only = load_study(d.write("tcp.yaml", study + "tool:\n  position_m: [0, 0, 0.2]\n  rpy_deg: [0, 0, 0]\n"));
+  EXPECT_TRUE(tcp_only.robot.tool_shapes.empty());
+  EXPECT_FALSE(study_environment(tcp_only)->collides(q, 0));
+  // A bad shape in a study is one line naming the study file.
+  try {
+    load_study(d.write("bad.yaml", study + "tool:\n  position_m: [0, 0, 0.2]\n  rpy_deg: [0, 0, 0]\n"
+                                           "  collision: {mesh: {file: none.stl}}\n"));
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tool.collision.mesh.file: cannot read"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("relative to the study file"), std::string::npos) << e.what();
+  }
   // The same study on the plain iiwa 7: clear there.
   Study plain = load_study("seed001");
   EXPECT_FALSE(study_environment(plain)->collides(down_q(plain.robot), 0));
