@@ -9,6 +9,7 @@ add_library(swivel_meshes
   mesh_simplify.cpp
   urdf.cpp
   robot_visual.cpp
+  tool_visual.cpp
   builtin_iiwa.cpp
   sdf_mesher.cpp
 )

@@ -12,6 +12,7 @@
 // pitch axis, the upper link holds the other half and leans back to the
 // axis of the next roll joint.
 #include "meshes/builtin_iiwa.hpp"
+#include "meshes/tool_visual.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -232,6 +233,7 @@ RobotVisual builtin_iiwa_visual(const Robot& robot, const BuiltinModelOptions& o
   part(6, band(V(0, 0, d.z7 - 0.0015f), kZ, 0.0555f, 0.004f), band_grey, 0.2f, "band_j7");
   part(1, band(V(0, -0.0015f, d.zs), kY, kR + 0.0010f, 0.004f), band_grey, 0.2f, "band_j2");
   part(3, band(V(0, 0.0015f, d.ze), kY, kR + 0.0010f, 0.004f), band_grey, 0.2f, "band_j4");
+  add_tool_visual(v, robot);  // the robot file's tool shapes, if any (meshes/tool_visual.hpp)
   return v;
 }
 

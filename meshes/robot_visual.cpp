@@ -1,4 +1,5 @@
 #include "meshes/robot_visual.hpp"
+#include "meshes/tool_visual.hpp"
 
 #include <map>
 #include <random>
@@ -133,6 +134,7 @@ RobotVisual load_urdf_visual(const std::string& urdf_path, const Robot& robot, c
       out.parts.push_back(std::move(part));
     }
   }
+  add_tool_visual(out, robot);  // the robot file's tool shapes, if any (meshes/tool_visual.hpp)
   return out;
 }
 

@@ -210,6 +210,7 @@ CollisionModel builtin_collision_model(const Robot& robot, double resolution_m) 
   m.source = v.source + buf;
   for (const auto& p : v.parts) {
     if (p.name.rfind("band_", 0) == 0 || p.name == "flange_mark") continue;  // decoration, not bodies
+    if (p.name == "tool") continue;  // the tool's shapes: body 8, from collision_model_for()
     append_mesh(m.bodies[p.body], *p.mesh, p.offset);  // x_body = offset · x_mesh
     m.bodies[p.body].sources.push_back(p.name);
   }

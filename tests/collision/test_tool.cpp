@@ -28,6 +28,7 @@
 #include "meshes/collision/environment.hpp"
 #include "meshes/collision/free_arcs.hpp"
 #include "meshes/collision/study_environment.hpp"
+#include "meshes/builtin_iiwa.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/test_support.hpp"
 
@@ -127,6 +128,18 @@ TEST(Tool, CollisionModelForAddsTheRobotFilesTool) {
   const CollisionModel plain = builtin_collision_model(r);
   for (int k = 0; k < 8; ++k) EXPECT_EQ(m.bodies[k].shapes.size(), plain.bodies[k].shapes.size());
   EXPECT_TRUE(plain.bodies[kToolBody].empty());
+  const CollisionModel bare = builtin_collision_model(load_robot("iiwa7"));
+  EXPECT_EQ(m.bodies[7].shapes.front().triangles.size(), bare.bodies[7].shapes.front().triangles.size());
+  // The picture draws the same shapes on the flange (meshes/tool_visual.hpp).
+  const RobotVisual v = builtin_iiwa_visual(r);
+  int drawn = 0;
+  for (const VisualPart& p : v.parts)
+    if (p.name == "tool") {
+      ++drawn;
+      EXPECT_EQ(p.body, 7);
+    }
+  EXPECT_EQ(drawn, 2);
+  EXPECT_EQ(v.parts.size(), builtin_iiwa_visual(load_robot("iiwa7")).parts.size() + 2);
   EXPECT_TRUE(collision_model_for(load_robot("iiwa7")).bodies[kToolBody].empty());
   // A mesh root without a URDF is an error, as on the command line.
   EXPECT_THROW(collision_model_for(r, "", "/tmp"), InputError);
