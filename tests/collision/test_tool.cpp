@@ -31,6 +31,7 @@
 #include "meshes/builtin_iiwa.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/test_support.hpp"
+#include "tests/support/urdf_chain.hpp"
 
 namespace swivel {
 namespace {
@@ -166,6 +167,29 @@ TEST(Tool, CollisionModelForAddsTheRobotFilesTool) {
         << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
+}
+
+// With a URDF's collision meshes the tool is added the same way (and drawn
+// on the URDF's visuals).
+TEST(Tool, UrdfCollisionModelGetsTheToolToo) {
+  const std::string urdf = test::shared_urdf("iiwa7");
+  if (urdf.empty()) GTEST_SKIP() << "../shared/robots/iiwa7 not found";
+  const Robot r = with_tool({cylinder_tool(0.15)});
+  const CollisionModel m = collision_model_for(r, urdf);
+  EXPECT_EQ(m.source, urdf);
+  ASSERT_EQ(m.bodies[kToolBody].shapes.size(), 1u);
+  EXPECT_EQ(m.bodies[kToolBody].shapes[0].kind, CollisionShape::Kind::Cylinder);
+  const Environment env = parse_environment("floor_z_m: 0\n", "cell.yaml");
+  const CollisionScene s = make_scene(r, m, env);
+  const Joints q = down_q(r);
+  int pair = -1;
+  EXPECT_TRUE(fcl_in_collision(s, q, &pair));
+  EXPECT_EQ(pair_name(s, pair), "tool - floor");
+  const Robot bare = load_robot("iiwa7");
+  EXPECT_FALSE(fcl_in_collision(make_scene(bare, collision_model_for(bare, urdf), env), q));
+  int drawn = 0;
+  for (const VisualPart& p : load_urdf_visual(urdf, r).parts) drawn += p.name == "tool" && p.body == 7;
+  EXPECT_EQ(drawn, 1);
 }
 
 // Pair rules with a tool: tool–link_7 adjacent; tool against every other
