@@ -12,6 +12,7 @@
 
 #include "analysis/core/input_error.hpp"
 #include "analysis/linalg/rotation.hpp"
+#include "analysis/io/tool_reader.hpp"
 #include "analysis/io/yaml_reader.hpp"
 #include "analysis/io/robot_urdf.hpp"
 
@@ -104,14 +105,7 @@ Robot parse_robot(const std::string& yaml_text, const std::string& file) {
     r.in_range(kv[i], key, 1.0, 1e9, "1..1e9 Nm/rad");
   }
 
-  if (const YAML::Node tool = root["tool"]) {
-    r.only_keys(tool, "tool", {"position_m", "rpy_deg"});
-    const Vec3 p = r.vector<3>(r.need(tool, "tool", "position_m"), "tool.position_m");
-    if (p.cwiseAbs().maxCoeff() > 10.0) r.fail(tool["position_m"], "tool.position_m", "out of range", "|x|, |y|, |z| <= 10 m");
-    const Vec3 rpy = r.vector<3>(r.need(tool, "tool", "rpy_deg"), "tool.rpy_deg");
-    robot.tool = Pose{rotation_from_rpy(rpy * kDeg), p};
-    robot.has_tool = true;
-  }
+  if (const YAML::Node tool = root["tool"]) apply_tool(robot, read_tool(r, tool));  // analysis/io/tool_reader.hpp
   return robot;
 }
 
