@@ -27,8 +27,8 @@ Pose pose_of(const ScenePart& part, const PartPoses& poses) {
 }
 
 // Lowest point of the shapes above the floor: a mesh's minimum height is at
-// a vertex, a box's at a corner; a sphere's and a cylinder's at most their
-// radius below the centre / axis ends (a lower bound, exact for spheres).
+// a vertex, a box's at a corner, a sphere's its radius below the centre, a
+// cylinder's on the rim of its lower cap. Exact.
 double floor_distance(const ScenePart& part, const Pose& T, double floor_z) {
   double lowest = std::numeric_limits<double>::infinity();
   for (const CollisionShape& s : part.shapes) {
@@ -36,6 +36,12 @@ double floor_distance(const ScenePart& part, const Pose& T, double floor_z) {
     if (s.kind == CollisionShape::Kind::Mesh) {
       const Eigen::RowVector3d rz = W.R.row(2);
       for (const Vec3& v : s.vertices) lowest = std::min(lowest, rz.dot(v) + W.p.z());
+    } else if (s.kind == CollisionShape::Kind::Cylinder) {
+      // The lowest point of a solid cylinder (centred, axis a = local z): the
+      // lower cap's centre, L/2·|a_z| below the centre, then its rim, r·√(1 − a_z²)
+      // lower along the cap's steepest downward direction. Exact.
+      const double az = W.R(2, 2);
+      lowest = std::min(lowest, W.p.z() - 0.5 * s.length * std::abs(az) - s.radius * std::sqrt(std::max(0.0, 1.0 - az * az)));
     } else {
       double r;
       CollisionShape local = s;

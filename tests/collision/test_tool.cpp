@@ -270,15 +270,10 @@ TEST(Tool, ACylinderToolReachesTheTableByHand) {
       EXPECT_EQ(pair_name(s, pair), "tool - floor");
       EXPECT_EQ(pair_name(s, fcl_pair), "tool - floor");
     }
-    // The tool's distance to the table is a lower bound of the tip's
-    // height 0.10 − L (cylinders: the axis end less the radius,
-    // clearance.hpp), and exact to within the radius.
+    // The tool's distance to the table is the tip's height 0.10 − L
+    // (the lowest point of a cylinder: its lower cap, clearance.cpp).
     for (size_t i = 0; i < s.pairs.size(); ++i)
-      if (pair_name(s, int(i)) == "tool - floor") {
-        const double d = pair_distance(s, s.pairs[i], part_poses(s, q));
-        EXPECT_LE(d, 0.10 - L + 1e-9) << L;
-        EXPECT_GE(d, 0.10 - L - 0.02 - 1e-9) << L;
-      }
+      if (pair_name(s, int(i)) == "tool - floor") EXPECT_NEAR(pair_distance(s, s.pairs[i], part_poses(s, q)), 0.10 - L, 1e-9) << L;
   }
   // Allowed, the table no longer counts; a box tool of the same reach does.
   Environment allowed = env;
@@ -323,6 +318,36 @@ TEST(Tool, InCollisionIsFclsAnswerWithALongTool) {
   EXPECT_GT(hits, 0);
   EXPECT_GT(tool_link, 0);  // the tool against links 0..6
   EXPECT_GT(tool_env, 0);   // the tool against the floor or the wall
+}
+
+// A tilted cylinder tool's height above the table: pair_distance against
+// the lowest of 20 000 points sampled on its caps' rims (the lowest point
+// of a solid cylinder is on a rim), random joint vectors.
+TEST(Tool, CylinderFloorDistanceIsTheLowestPoint) {
+  const Environment env = parse_environment("floor_z_m: -0.5\n", "cell.yaml");
+  const Robot r = with_tool({cylinder_tool(0.4)});
+  const CollisionScene s = make_scene(r, collision_model_for(r), env);
+  const CollisionShape& cyl = s.model.bodies[kToolBody].shapes.at(0);
+  ASSERT_EQ(cyl.kind, CollisionShape::Kind::Cylinder);
+  std::mt19937_64 rng(16);
+  for (int i = 0; i < 50; ++i) {
+    Joints q;
+    for (int k = 0; k < 7; ++k) q[k] = std::uniform_real_distribution<double>(r.lower_rad[k], r.upper_rad[k])(rng);
+    const PartPoses poses = part_poses(s, q);
+    const Pose W = compose(poses.body[kToolBody], cyl.offset);
+    double lowest = 1e9;
+    for (int k = 0; k < 10000; ++k) {
+      const double t = 2 * kPi * k / 10000;
+      for (double z : {-0.5 * cyl.length, 0.5 * cyl.length})
+        lowest = std::min(lowest, (W.R * Vec3(cyl.radius * std::cos(t), cyl.radius * std::sin(t), z) + W.p).z());
+    }
+    for (const auto& p : s.pairs)
+      if (s.name(p.a) == "tool" && s.name(p.b) == "floor") {
+        const double d = pair_distance(s, p, poses);
+        EXPECT_LE(d, lowest + 0.5 + 1e-12) << i;                          // no sampled point is lower
+        EXPECT_GE(d, lowest + 0.5 - cyl.radius * 2e-7 - 1e-12) << i;       // the samples' spacing (1 − cos(π/10⁴))·r
+      }
+  }
 }
 
 // Free arcs at the hand case: the tool does not move with ψ, so every
