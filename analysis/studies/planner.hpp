@@ -9,6 +9,7 @@
 // the constraint used here (docs/studies.md).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,12 @@ struct PlanStep {
   // ψ lies within one grid step of its feasible arc's end: the joint
   // limits bind.
   bool at_arc_edge = false;
+  // The clearance of q to the study's cell (issue 15), m, and the pair that
+  // sets it ("link_6 - wall"): filled once by fill_clearance()
+  // (plan_clearance.hpp) for the plans a study with a cell shows; +inf and
+  // "" before that, and where no pair is checked.
+  double clearance_m = std::numeric_limits<double>::infinity();
+  std::string closest_pair;
 };
 
 struct Plan {
@@ -54,6 +61,7 @@ struct Plan {
   std::vector<PlanStep> steps;
   double objective = 0;  // Σ metric (Sum) or min metric (Worst)
   double mean = 0, stddev = 0, worst = 0;
+  bool has_clearance = false;  // fill_clearance() filled the steps' clearance
 };
 
 // The speed of one step between consecutive joint vectors, ds_m apart on

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "analysis/studies/plan_clearance.hpp"
 #include "analysis/studies/shown_profile.hpp"
 
 namespace swivel {
@@ -9,6 +10,14 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The clearance of a profile's plans to the study's cell, once per step
+// (plan_clearance.hpp); nothing without a cell.
+void fill_plan_clearance(const Study& st, ProfileResults& pr) {
+  if (!st.collision) return;
+  fill_clearance(pr.plan, *st.collision);
+  fill_clearance(pr.best_constant, *st.collision);
 }
 
 }  // namespace
@@ -56,6 +65,7 @@ ProfileResults profile_at(const Study& st, double x_m, double z_m) {
   }
   out.plan = plan_path(robot, out.path, out.analysis, st.metric, st.planner);
   out.best_constant = best_constant_psi(robot, out.path, out.analysis, st.metric, st.planner);
+  fill_plan_clearance(st, out);
   return out;
 }
 
@@ -89,7 +99,11 @@ StudyResults run_study(const Study& st, const std::function<void(const std::stri
   t0 = std::chrono::steady_clock::now();
   out.profile = profile_at(st, st.profile_x_m, st.profile_z_m);
   out.profile_s = seconds_since(t0);
-  if (st.feasibility().active()) out.profile_as_posed = profile_at(as_posed(st), st.profile_x_m, st.profile_z_m);
+  if (st.feasibility().active()) {
+    out.profile_as_posed = profile_at(as_posed(st), st.profile_x_m, st.profile_z_m);
+    // How close the joint-limits-only plans come to the cell.
+    fill_plan_clearance(st, *out.profile_as_posed);
+  }
 
   if (st.has_placement) {
     t0 = std::chrono::steady_clock::now();
@@ -101,6 +115,7 @@ StudyResults run_study(const Study& st, const std::function<void(const std::stri
       const Study posed = as_posed(st);
       out.placement_as_posed = placement_search(posed, report("placement (joint limits only)"), parallel);
       out.best_profile_as_posed = best_placement_profile(posed, *out.placement_as_posed);
+      if (out.best_profile_as_posed) fill_plan_clearance(st, *out.best_profile_as_posed);
     }
   }
   return out;

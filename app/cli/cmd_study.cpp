@@ -1,10 +1,11 @@
 // swivel study: runs a path study and writes its CSV tables and summary.json.
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
+#include "analysis/studies/plan_clearance.hpp"
 #include "analysis/studies/study_results.hpp"
 #include "analysis/io/study_file.hpp"
 #include "app/cli/cli_common.hpp"
@@ -68,9 +69,17 @@ std::string profile_csv(const Study& st, const ProfileResults& r) {
   return os.str();
 }
 
+// With an environment the study computed every shown plan's clearance
+// (analysis/studies/plan_clearance.hpp); an output of a plan without it
+// would print blanks.
+void require_clearance(const Plan& plan) {
+  if (!plan.steps.empty() && !plan.has_clearance) throw std::logic_error("study output: a plan's clearance was not computed");
+}
+
 // With an environment the plan's tables end with the clearance of each
 // state and the pair that sets it.
 std::string plan_csv(const Study& st, const Path& path, const Plan& plan) {
+  if (st.collision) require_clearance(plan);
   std::ostringstream os;
   os << "point,s_m,gc,psi_deg,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,q7_deg," << metric_name(st.metric)
      << ",speed_ratio,limiting_joint,speed_binds,at_arc_edge,inverse_condition" << (st.collision ? ",clearance_m,closest_pair" : "")
@@ -82,11 +91,7 @@ std::string plan_csv(const Study& st, const Path& path, const Plan& plan) {
     os << "," << num(s.metric) << "," << num(s.speed_ratio) << "," << (s.limiting_joint >= 0 ? std::to_string(s.limiting_joint + 1) : "")
        << "," << (s.speed_binds ? 1 : 0) << "," << (s.at_arc_edge ? 1 : 0) << ","
        << num(manipulability(st.robot, s.q).whole.inverse_condition);
-    if (st.collision) {
-      std::string pair;
-      const double d = st.collision->clearance(s.q, &pair);
-      os << "," << (std::isfinite(d) ? num(d) : "") << "," << pair;
-    }
+    if (st.collision) os << "," << (std::isfinite(s.clearance_m) ? num(s.clearance_m) : "") << "," << s.closest_pair;
     os << "\n";
   }
   return os.str();
@@ -146,15 +151,10 @@ nlohmann::json plan_json(const Study& st, const Plan& p) {
   j["min_inverse_condition"] = finite(cond, "condition");
   j["near_singular"] = cond < kNearSingular;
   if (st.collision) {
-    double d = std::numeric_limits<double>::infinity();
-    std::string closest;
-    for (const auto& s : p.steps) {
-      std::string pair;
-      const double c = st.collision->clearance(s.q, &pair);
-      if (c < d) d = c, closest = pair;
-    }
-    if (std::isfinite(d)) j["min_clearance_m"] = d;
-    j["closest_pair"] = closest;
+    require_clearance(p);
+    const SmallestClearance c = smallest_clearance(p);
+    if (std::isfinite(c.clearance_m)) j["min_clearance_m"] = c.clearance_m;
+    j["closest_pair"] = c.pair;
   }
   return j;
 }

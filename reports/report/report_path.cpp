@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "analysis/metrics/manipulability.hpp"
+#include "analysis/studies/plan_clearance.hpp"
 #include "reports/charts/axes.hpp"
 #include "reports/charts/category_map.hpp"
 #include "reports/report/report_sections.hpp"
@@ -106,14 +107,9 @@ void add_profile(Document& doc, const StudyRun& run, const ProfileResults& pr, c
                                           "keeps the plan away)."
                                     : ".");
       if (st.collision) {
-        double d = std::numeric_limits<double>::infinity();
-        std::string closest;
-        for (const auto& step : pr.plan.steps) {
-          std::string pair;
-          const double c = st.collision->clearance(step.q, &pair);
-          if (c < d) d = c, closest = pair;
-        }
-        if (std::isfinite(d)) text += " Its smallest clearance to the cell is " + fixed(d * 1000, 1) + " mm (" + closest + ").";
+        const SmallestClearance c = smallest_clearance(pr.plan);
+        if (std::isfinite(c.clearance_m))
+          text += " Its smallest clearance to the cell is " + fixed(c.clearance_m * 1000, 1) + " mm (" + c.pair + ").";
       }
     } else
       text += "No plan: " + pr.plan.why + ".";
