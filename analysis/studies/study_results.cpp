@@ -13,11 +13,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // The clearance of a profile's plans to the study's cell, once per step
-// (plan_clearance.hpp); nothing without a cell.
+// (plan_clearance.hpp); nothing without a cell. The cell is the one the
+// plans were tested in: its path-attached obstacles (the workpiece) moved
+// with the profile's path, as profile_at() places them.
 void fill_plan_clearance(const Study& st, ProfileResults& pr) {
   if (!st.collision) return;
-  fill_clearance(pr.plan, *st.collision);
-  fill_clearance(pr.best_constant, *st.collision);
+  const auto cell = st.feasibility().placed(path_motion(st.path, pr.path)).collision;
+  fill_clearance(pr.plan, *cell);
+  fill_clearance(pr.best_constant, *cell);
 }
 
 }  // namespace

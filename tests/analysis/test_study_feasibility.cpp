@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <random>
 #include <regex>
 
@@ -15,6 +16,7 @@
 #include "analysis/metrics/manipulability.hpp"
 #include "analysis/studies/feasibility_map.hpp"
 #include "analysis/studies/optimal_psi.hpp"
+#include "analysis/studies/plan_clearance.hpp"
 #include "analysis/studies/placement.hpp"
 #include "analysis/studies/planner.hpp"
 #include "analysis/studies/study_results.hpp"
@@ -45,9 +47,11 @@ struct ElbowFloor : ArmCollision {
   bool flange_collides(const Joints& q, double min_distance_m) const override {
     return fk(robot, q).flange().p.z() < flange_h + min_distance_m;
   }
-  double clearance(const Joints& q, std::string*) const override {
+  double clearance(const Joints& q, std::string* pair) const override {
     const ArmFrames f = fk(robot, q);
-    return std::max(0.0, std::min(side * (f.elbow.z() - h), f.flange().p.z() - flange_h));
+    const double elbow = side * (f.elbow.z() - h), flange = f.flange().p.z() - flange_h;
+    if (pair) *pair = elbow <= flange ? "elbow - floor" : "flange - floor";
+    return std::max(0.0, std::min(elbow, flange));
   }
   std::shared_ptr<const ArmCollision> moved_with_path(const Pose& motion) const override {
     if (!attached) return std::make_shared<ElbowFloor>(robot, h, flange_h, false);
@@ -262,6 +266,56 @@ TEST(StudyFeasibility, PathAttachedObstacleMovesWithThePlacement) {
     differ += up.admits(st.robot, q) != stay.admits(st.robot, q);
   }
   EXPECT_GT(differ, 0);
+}
+
+TEST(StudyFeasibility, PlanClearanceIsTheCellsAtEveryShownStepWithThePathsObstacles) {
+  // A floor under the elbow that moves with the path (path_obstacles) and
+  // blocks nothing: every plan a study shows carries, per step, the elbow's
+  // height above that floor where the profile's path puts it (closed form
+  // from fk), computed once by the study (plan_clearance.hpp). The
+  // placement grid misses the study's own z = 0.6 m, so the best placement's
+  // floor is not the study file's.
+  test::SmallStudy small;
+  small.placement = "placement:\n  x_m: [0.45, 0.55, 3]\n  z_m: [0.45, 0.65, 3]\n";
+  Study st = parse_study(test::small_study_yaml(small), "s.yaml");
+  const double h = blocking_height(st) - 0.5;
+  st.collision = std::make_shared<ElbowFloor>(st.robot, h, -10, true);
+  const StudyResults r = run_study(st);
+  ASSERT_TRUE(r.best_profile && r.profile_as_posed && r.best_profile_as_posed);
+  ASSERT_NE(r.best_profile->path.poses[0].p.z(), st.path.poses[0].p.z());
+  int checked = 0;
+  const auto check = [&](const ProfileResults& pr, const std::string& what) {
+    const double floor = h + (pr.path.poses[0].p.z() - st.path.poses[0].p.z());
+    for (const Plan* p : {&pr.plan, &pr.best_constant}) {
+      ASSERT_TRUE(p->found) << what << ": " << p->why;
+      EXPECT_TRUE(p->has_clearance) << what;
+      int at = -1;
+      double lo = 1e9;
+      for (size_t k = 0; k < p->steps.size(); ++k) {
+        const PlanStep& s = p->steps[k];
+        const double expect = fk(st.robot, s.q).elbow.z() - floor;
+        ASSERT_GT(expect, 0) << what;
+        EXPECT_NEAR(s.clearance_m, expect, 1e-12) << what << " step " << k;
+        EXPECT_EQ(s.closest_pair, "elbow - floor") << what;
+        if (expect < lo - 1e-12) lo = expect, at = int(k);
+        ++checked;
+      }
+      const SmallestClearance m = smallest_clearance(*p);
+      EXPECT_EQ(m.step, at) << what;
+      EXPECT_NEAR(m.clearance_m, lo, 1e-12) << what;
+      EXPECT_EQ(m.pair, "elbow - floor") << what;
+    }
+  };
+  check(r.profile, "profile");
+  check(*r.best_profile, "best placement");
+  check(*r.profile_as_posed, "profile, joint limits only");
+  check(*r.best_profile_as_posed, "best placement, joint limits only");
+  EXPECT_GT(checked, 0);
+  // Without a cell nothing is filled.
+  const StudyResults plain = run_study(as_posed(st));
+  EXPECT_FALSE(plain.profile.plan.has_clearance);
+  EXPECT_FALSE(std::isfinite(plain.profile.plan.steps.front().clearance_m));
+  EXPECT_EQ(smallest_clearance(plain.profile.plan).step, -1);
 }
 
 struct FeasibilityError {
