@@ -49,6 +49,12 @@ struct Constraints {
   bool any() const { return min_condition > 0 || limit_margin_rad > 0 || min_clearance_m > 0; }
 };
 
+// Seed 000's best placement drives the arm toward q2 = 0 / q6 = 0 (issue
+// 15 item 5): below this σ_min/σ_max of J a plan is flagged near-singular
+// (summary.json's near_singular, the report's text). A flag, not a
+// constraint: constraints.min_condition is that.
+constexpr double kNearSingular = 0.05;
+
 // Why a state is not admitted (beyond the joint limits).
 enum class Blocked { None, Constraint, Collision };  // in order of weight
 

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/studies/feasibility.hpp"
 #include "analysis/studies/plan_clearance.hpp"
 #include "analysis/studies/study_results.hpp"
 #include "analysis/io/study_file.hpp"
@@ -119,10 +120,6 @@ nlohmann::json counts(const std::vector<Cell>& map) {
   }
   return j;
 }
-
-// Seed 000's best placement drives the arm toward q2 = 0 / q6 = 0 (issue
-// 15 item 5): below this σ_min/σ_max a plan is flagged near-singular.
-constexpr double kNearSingular = 0.05;
 
 nlohmann::json plan_json(const Study& st, const Plan& p) {
   nlohmann::json j{{"found", p.found}};

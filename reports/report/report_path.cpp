@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "analysis/metrics/manipulability.hpp"
+#include "analysis/studies/feasibility.hpp"
 #include "analysis/studies/plan_clearance.hpp"
 #include "reports/charts/axes.hpp"
 #include "reports/charts/category_map.hpp"
@@ -63,9 +64,6 @@ std::string cell_text(const Study& st) {
   if (c.min_clearance_m > 0) t += (t.empty() ? "" : ", ") + std::string("clearance ≥ ") + fixed(c.min_clearance_m * 1000, 0) + " mm";
   return t;
 }
-
-// Below this σmin/σmax a plan is flagged near-singular (issue 15 item 5).
-constexpr double kNearSingular = 0.05;
 
 std::string psi_label(const Study& st, double psi_swivel) { return deg(st.to_study_psi(psi_swivel), 0); }
 
