@@ -49,6 +49,28 @@ void draw_series(cairo_t* cr, const Series& s, const LineStyle& st, const Scale&
   cairo_restore(cr);
 }
 
+// The dot at the point and its text above and to the right, on a white
+// ground; to the left where it would leave the plot on the right, below
+// where it would leave it at the top.
+void draw_point_label(cairo_t* cr, const PointLabel& l, const Scale& sx, const Scale& sy, const Rect& plot) {
+  const double x = sx.map(l.x, plot.x, plot.right()), y = sy.map(l.y, plot.bottom(), plot.y);
+  const Font& f = style::note;
+  const double gap = 3.5, pad = 1.2, w = text_width(cr, l.text, f), h = 1.25 * f.size_pt;
+  const bool left = x + gap + w + pad > plot.right(), below = y - gap - h - pad < plot.y;
+  const double tx = left ? x - gap : x + gap, ty = below ? y + gap : y - gap;
+  cairo_save(cr);
+  set_source(cr, ink::text);
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x, y, 2.0, 0, 6.28318530717958648);
+  cairo_fill(cr);
+  set_source(cr, Rgb{1, 1, 1}, 0.85);
+  cairo_rectangle(cr, (left ? tx - w : tx) - pad, (below ? ty : ty - h) - pad, w + 2 * pad, h + 2 * pad);
+  cairo_fill(cr);
+  set_source(cr, ink::text);
+  draw_text(cr, l.text, tx, ty, f, left ? HAlign::Right : HAlign::Left, below ? VAlign::Top : VAlign::Bottom);
+  cairo_restore(cr);
+}
+
 }  // namespace
 
 void validate(const LineChart& chart) {
@@ -69,6 +91,8 @@ void validate(const LineChart& chart) {
       if (!std::isfinite(a) || !std::isfinite(b)) fail("shaded range \"" + r.label + "\" is not finite");
   for (const auto& l : chart.lines)
     if (!std::isfinite(l.at)) fail("reference line \"" + l.label + "\" is not finite");
+  for (const auto& l : chart.labels)
+    if (!std::isfinite(l.x) || !std::isfinite(l.y)) fail("point label \"" + l.text + "\" is not finite");
 }
 
 std::vector<LegendEntry> legend_entries(const LineChart& chart) {
@@ -91,6 +115,7 @@ void draw_line_chart(cairo_t* cr, const LineChart& chart, const Rect& area) {
       ey.add(s.y[k]);
     }
   for (const auto& l : chart.lines) (l.along == ReferenceLine::Along::X ? ex : ey).add(l.at);
+  for (const auto& l : chart.labels) ex.add(l.x), ey.add(l.y);
 
   const auto legend = legend_entries(chart);
   const std::string xt = axis_title(chart.x), yt = axis_title(chart.y);
@@ -134,6 +159,7 @@ void draw_line_chart(cairo_t* cr, const LineChart& chart, const Rect& area) {
     cairo_restore(cr);
   }
   for (size_t i = 0; i < chart.series.size(); ++i) draw_series(cr, chart.series[i], style_of(chart, i), sx, sy, p);
+  for (const auto& l : chart.labels) draw_point_label(cr, l, sx, sy, p);
   cairo_restore(cr);
 
   draw_border(cr, p);

@@ -44,18 +44,27 @@ struct ReferenceLine {
   LineStyle style{ink::marker, {}, 1.1};
 };
 
+// A data point marked with a dot and named by a short text beside it (e.g.
+// where the closest pair of a clearance changes). Part of the data: the
+// axis range includes it; the text stays inside the plot.
+struct PointLabel {
+  double x = 0, y = 0;
+  std::string text;
+};
+
 struct LineChart {
   std::string title;
   Axis x, y;
   std::vector<Series> series;
   std::vector<ShadedRanges> shaded;
   std::vector<ReferenceLine> lines;
+  std::vector<PointLabel> labels;
   LegendPlace legend = LegendPlace::Right;
 };
 
 // Throws std::invalid_argument (naming the chart and series) for a
-// non-finite value, x and y of different lengths, or a break_before of
-// the wrong length.
+// non-finite value (of a series, a range, a line or a label), x and y of
+// different lengths, or a break_before of the wrong length.
 void validate(const LineChart& chart);
 
 // Series, then shaded ranges, then reference lines that have labels.

@@ -13,6 +13,7 @@
 #include "analysis/studies/plan_clearance.hpp"
 #include "reports/charts/axes.hpp"
 #include "reports/charts/category_map.hpp"
+#include "reports/charts/scale.hpp"
 #include "reports/report/report_sections.hpp"
 #include "reports/charts/small_multiples.hpp"
 #include "reports/charts/style.hpp"
@@ -48,16 +49,18 @@ std::vector<LegendEntry> category_legend(const Study& st) {
   return e;
 }
 
+// The cell's description names its file: the name is enough here.
+std::string cell_name(const Study& st) {
+  std::string d = st.collision->describe();
+  const size_t slash = d.rfind('/', d.find(','));
+  if (slash != std::string::npos) d = d.substr(slash + 1);
+  return d;
+}
+
 // What the study's states must satisfy beyond the joint limits, in words.
 std::string cell_text(const Study& st) {
   std::string t;
-  if (st.collision) {
-    // The cell's description names its file: the name is enough here.
-    std::string d = st.collision->describe();
-    const size_t slash = d.rfind('/', d.find(','));
-    if (slash != std::string::npos) d = d.substr(slash + 1);
-    t = "clear of the cell (" + d + ")";
-  }
+  if (st.collision) t = "clear of the cell (" + cell_name(st) + ")";
   const Constraints& c = st.constraints;
   if (c.min_condition > 0) t += (t.empty() ? "" : ", ") + std::string("σmin/σmax ≥ ") + fixed(c.min_condition, 3);
   if (c.limit_margin_rad > 0) t += (t.empty() ? "" : ", ") + fixed(c.limit_margin_rad * kDeg, 1) + "° inside the joint limits";
@@ -73,6 +76,102 @@ double metric_sum(const std::vector<PointOptimum>& o) {
   for (const auto& p : o) s += p.feasible ? p.metric : 0;
   return s;
 }
+
+// Runs of one closest pair along a plan: [first, last] step and the pair.
+struct PairRun {
+  size_t first = 0, last = 0;
+  std::string pair;
+};
+std::vector<PairRun> pair_runs(const Plan& plan) {
+  std::vector<PairRun> runs;
+  for (size_t k = 0; k < plan.steps.size(); ++k) {
+    const PlanStep& s = plan.steps[k];
+    if (!std::isfinite(s.clearance_m)) continue;
+    if (!runs.empty() && runs.back().pair == s.closest_pair && runs.back().last + 1 == k)
+      runs.back().last = k;
+    else
+      runs.push_back({k, k, s.closest_pair});
+  }
+  return runs;
+}
+
+std::string point_range(size_t a, size_t b) { return a == b ? std::to_string(a) : std::to_string(a) + "–" + std::to_string(b); }
+
+}  // namespace
+
+std::optional<ClearanceFigure> clearance_figure(const Study& st, const ProfileResults& pr, const std::string& where) {
+  if (!st.collision || !has_plan(pr) || !pr.plan.has_clearance) return std::nullopt;
+  const SmallestClearance low = smallest_clearance(pr.plan);
+  if (low.step < 0) return std::nullopt;  // no pair checked
+  const size_t n = pr.path.poses.size();
+  const std::vector<double> s(pr.path.s_m.begin(), pr.path.s_m.end());
+  const auto mm = [](const Plan& p, size_t n_points) {
+    std::vector<std::optional<double>> v(n_points);
+    for (size_t k = 0; k < p.steps.size() && k < n_points; ++k)
+      if (std::isfinite(p.steps[k].clearance_m)) v[k] = p.steps[k].clearance_m * 1000;
+    return v;
+  };
+  ClearanceFigure f;
+  LineChart& ch = f.chart;
+  ch.title = "Clearance to the cell along the path, " + where;
+  ch.x = Axis("s", "m");
+  ch.y = Axis("clearance", "mm");
+  // From contact (0), to a round value above the largest clearance and the
+  // floor: the distance itself, not its variation.
+  double top = st.constraints.min_clearance_m * 1000;
+  for (const Plan* p : {&pr.plan, &pr.best_constant})
+    for (const PlanStep& k : p->steps)
+      if (std::isfinite(k.clearance_m)) top = std::max(top, k.clearance_m * 1000);
+  const double step = nice_step(std::max(top, 1e-3) / 4, Ticks::Decimal);
+  ch.y.min = 0;
+  ch.y.max = std::ceil(1.1 * std::max(top, 1e-3) / step) * step;
+  ch.series.push_back(profile_series("planned sequence", s, mm(pr.plan, n), 1));
+  if (pr.best_constant.found && pr.best_constant.has_clearance)
+    ch.series.push_back(profile_series("best constant ψ", s, mm(pr.best_constant, n), 3));
+  const double floor_m = st.constraints.min_clearance_m;
+  if (floor_m > 0) {
+    ReferenceLine l;
+    l.along = ReferenceLine::Along::Y;
+    l.at = floor_m * 1000;
+    l.label = "min_clearance_m floor (" + fixed(floor_m * 1000, 1) + " mm)";
+    l.style = LineStyle{hex(0xb2182b), {4, 2}, 1.0};
+    ch.lines.push_back(l);
+  }
+  // The plan's closest pair where it changes (the first point of each run
+  // of one pair), and its minimum: the run that holds the minimum is named
+  // there instead, with the value (one label per run, none on another).
+  const std::vector<PairRun> runs = pair_runs(pr.plan);
+  const std::string low_text = "min " + fixed(low.clearance_m * 1000, 1) + " mm";
+  const size_t at = size_t(low.step);
+  if (int(runs.size()) <= kMaxPairLabels) {
+    for (const PairRun& r : runs) {
+      const bool holds_low = r.first <= at && at <= r.last;
+      const size_t k = holds_low ? at : r.first;
+      ch.labels.push_back({s[k], pr.plan.steps[k].clearance_m * 1000, r.pair + (holds_low ? ", " + low_text : std::string())});
+    }
+  } else {
+    ch.labels.push_back({s[at], low.clearance_m * 1000, low.pair + ", " + low_text});
+  }
+
+  std::string pairs;
+  if (int(runs.size()) <= kMaxPairLabels)
+    for (const PairRun& r : runs)
+      pairs += (pairs.empty() ? "" : "; ") + r.pair + " at point" + (r.first == r.last ? " " : "s ") + point_range(r.first, r.last);
+  f.caption = "The smallest distance (mm) between the arm and the cell (" + cell_name(st) + ") over the checked pairs at each state of the planner's sequence, against the arc length s (m), " + where +
+              (ch.series.size() > 1 ? ", beside the best constant ψ's" : "") +
+              "; measured at the path points only, the motion between them is not checked. The plan's smallest "
+              "clearance is " + fixed(low.clearance_m * 1000, 1) + " mm (" + low.pair + ") at point " +
+              std::to_string(low.step) + ". " +
+              (int(runs.size()) <= kMaxPairLabels ? "Closest pair (labelled where it changes, and at the minimum): " + pairs + "."
+                                                  : "The closest pair changes " + std::to_string(runs.size() - 1) +
+                                                        " times along the plan; the minimum is labelled.") +
+              (floor_m > 0 ? " The dashed red line is the study's floor constraints.min_clearance_m = " +
+                                 fixed(floor_m * 1000, 1) + " mm, against which every planned state was tested."
+                           : " The study sets no clearance floor (constraints.min_clearance_m).");
+  return f;
+}
+
+namespace {
 
 void add_profile(Document& doc, const StudyRun& run, const ProfileResults& pr, const std::string& where) {
   const Study& st = run.study;
@@ -250,6 +349,12 @@ void add_profile(Document& doc, const StudyRun& run, const ProfileResults& pr, c
             " m/s (dimensionless; above 1 the step is too fast), for the plan and the best constant ψ; vertical "
             "lines mark binding steps. " + where_binds);
     (void)metric_sum;
+  }
+  // How close the plan comes to the cell along the path.
+  if (const auto cf = clearance_figure(st, pr, where)) {
+    const LineChart ch = cf->chart;
+    doc.figure(
+        220, [ch](cairo_t* cr, const Rect& a) { draw_line_chart(cr, ch, a); }, cf->caption);
   }
 }
 

@@ -79,6 +79,19 @@ std::string metric_display_unit(const Metric& m);
 charts::Series profile_series(const std::string& label, const std::vector<double>& x,
                               const std::vector<std::optional<double>>& y, int style);
 
+// The clearance chart of a profile in a cell (issue 15): per path point
+// the smallest distance (mm) of the plan's state to the cell, as the study
+// computed it (PlanStep::clearance_m), beside the best constant ψ's; the
+// closest pair named where it changes (up to kMaxPairLabels runs of one
+// pair; the run holding the minimum is named there, with the value); the constraints' min_clearance_m drawn as a floor; y from 0.
+// Nothing without a cell or a plan.
+struct ClearanceFigure {
+  charts::LineChart chart;
+  std::string caption;
+};
+constexpr int kMaxPairLabels = 6;
+std::optional<ClearanceFigure> clearance_figure(const Study& study, const ProfileResults& profile, const std::string& where);
+
 void add_title_page(Document& doc, const std::vector<StudyRun>& runs, const PoseView& pose,
                     const ReportOptions& options);
 void add_pose_section(Document& doc, const PoseView& pose);

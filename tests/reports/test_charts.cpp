@@ -183,6 +183,10 @@ TEST(ChartValidation, RejectsNanAndMismatchedInput) {
   EXPECT_THROW(validate(c), std::invalid_argument);
   c.series[0].break_before = {false, true, false};
   EXPECT_NO_THROW(validate(c));
+  c.labels.push_back({1, std::nan(""), "min"});
+  EXPECT_THROW(validate(c), std::invalid_argument);
+  c.labels[0].y = 1;
+  EXPECT_NO_THROW(validate(c));
 
   Heatmap h;
   h.grid = {0, 1, 0, 1, 2, 2};

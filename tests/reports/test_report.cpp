@@ -16,6 +16,8 @@
 #include "analysis/studies/study_results.hpp"
 #include "analysis/io/study_file.hpp"
 #include "analysis/redundancy/sweep.hpp"
+#include "analysis/studies/plan_clearance.hpp"
+#include "meshes/collision/study_environment.hpp"
 #include "tests/support/cli_run.hpp"
 #include "reports/report/report_sections.hpp"
 
@@ -211,6 +213,38 @@ TEST(Report, FindingsCarryTheLibrarysNumbers) {
   EXPECT_IN_TEXT("HOLDS");
   EXPECT_IN_TEXT("DOES NOT HOLD");
   EXPECT_IN_TEXT("OBSERVATION");
+}
+
+TEST(Report, ClearanceChartOfTheBestPlacementCarriesTheLibrarysNumbers) {
+  // Seed 000 in its cell: the best placement with the cell (the second
+  // "best cell" of the text, after the joint-limits-only one) planned here
+  // again in the same cell; the clearance chart's caption gives that plan's
+  // smallest clearance, its pair and its point.
+  if (!have("pdftotext")) GTEST_SKIP() << "pdftotext not installed";
+  ASSERT_EQ(generated().run.code, 0);
+  Study st = load_study("seed000");
+  st.collision = study_environment(st);
+  const std::string& text = generated().text;
+  const std::regex best("the best cell \\(marked\\) is x = ([0-9.]+) m, z = ([0-9.−-]+) m");
+  auto it = std::sregex_iterator(text.begin(), text.end(), best);
+  ASSERT_NE(it, std::sregex_iterator());
+  ++it;
+  ASSERT_NE(it, std::sregex_iterator()) << "no second best cell (with the cell) in the text";
+  const double bx = std::stod((*it)[1]), bz = std::stod((*it)[2]);
+  const Grid& g = st.placement_grid;
+  int bi = 0, bj = 0;
+  for (int i = 0; i < g.nx; ++i)
+    if (std::abs(g.x(i) - bx) < std::abs(g.x(bi) - bx)) bi = i;
+  for (int j = 0; j < g.nz; ++j)
+    if (std::abs(g.z(j) - bz) < std::abs(g.z(bj) - bz)) bj = j;
+  const ProfileResults pr = profile_at(st, g.x(bi), g.z(bj));
+  ASSERT_TRUE(pr.plan.found) << pr.plan.why;
+  const SmallestClearance low = smallest_clearance(pr.plan);
+  ASSERT_GE(low.step, 0);
+  EXPECT_IN_TEXT("Clearance to the cell along the path, the best placement");
+  EXPECT_IN_TEXT("The plan's smallest clearance is " + report::fixed(low.clearance_m * 1000, 1) + " mm (" + low.pair +
+                 ") at point " + std::to_string(low.step));
+  EXPECT_IN_TEXT("Its smallest clearance to the cell is " + report::fixed(low.clearance_m * 1000, 1) + " mm (" + low.pair + ")");
 }
 
 TEST(Report, BadStudyExitsTwoAndLeavesNoPdf) {
