@@ -32,18 +32,6 @@ const std::string kStudy = swivel::test::small_study_yaml({"det", "  kind: c_tot
                                                         "placement:\n  x_m: [0.45, 0.55, 3]\n  z_m: [0.55, 0.65, 3]\n"
                                                         "  resolution_deg: 4\n"});
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("swivel_determinism_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
 // Runs swivel with one environment variable set (unset again after).
 swivel::test::CliResult run_with(const char* var, const std::string& value, const std::string& args) {
   setenv(var, value.c_str(), 1);
@@ -62,7 +50,7 @@ std::vector<std::string> files_in(const fs::path& dir) {
 }  // namespace
 
 TEST(Determinism, StudyFilesAreTheSameBytesAt1_2_4Threads) {
-  TempDir tmp;
+  const swivel::test::TestDir tmp("swivel_determinism");
   const std::string study = tmp.file("det.yaml");
   std::ofstream(study) << kStudy;
   std::vector<std::string> names;
@@ -114,7 +102,7 @@ TEST(Determinism, SweepAndArcsJsonAreTheSameBytesAt1_2_4Threads) {
 }
 
 TEST(Determinism, GlPngIsTheSameAt1And2LlvmpipeThreads) {
-  TempDir tmp;
+  const swivel::test::TestDir tmp("swivel_determinism");
   std::string first;
   for (const char* threads : {"1", "2"}) {
     const std::string png = tmp.file(std::string("gl") + threads + ".png");
@@ -131,7 +119,7 @@ TEST(Determinism, GlPngIsTheSameAt1And2LlvmpipeThreads) {
 TEST(Determinism, EmbreePngIsTheSameFromRunToRun) {
   // swivel render has no thread option: Embree uses every core here; the
   // library test Embree.SameImageWhateverTheThreadCount varies the count.
-  TempDir tmp;
+  const swivel::test::TestDir tmp("swivel_determinism");
   std::string first;
   for (int run = 0; run < 2; ++run) {
     const std::string png = tmp.file("embree" + std::to_string(run) + ".png");

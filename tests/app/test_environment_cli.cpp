@@ -18,27 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("swivel_env_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(file(name)) << text;
-    return file(name);
-  }
-  size_t pngs() const {
-    size_t n = 0;
-    for (const auto& e : fs::directory_iterator(path)) n += e.path().extension() == ".png";
-    return n;
-  }
-};
-
 // A post beside the pose 0.45, 0.1, 0.6 (flange down): configuration 2's
 // ψ ∈ [−92.0°, −53.6°] is within the joint limits but link 3 hits the post
 // (`swivel arcs --deg --position 0.45,0.1,0.6 --rpy 180,0,0 --environment`).
@@ -59,12 +38,10 @@ int magenta_pixels(const Image& im, int x0, int y0, int x1, int y1) {
   return n;
 }
 
-bool have_xvfb_run() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
-
 }  // namespace
 
 TEST(EnvironmentCli, BadEnvironmentIsOneLineExitTwoAndNothingWritten) {
-  TempDir d;
+  const test::TestDir d("swivel_env_cli");
   const std::string bad = d.write("bad.yaml",
                                   "floor_z_m: 0\nobstacles:\n"
                                   "  - {name: wall, box: {size_m: [0.03, -1, 1]}, position_m: [0.6, 0, 0.5]}\n");
@@ -86,7 +63,7 @@ TEST(EnvironmentCli, BadEnvironmentIsOneLineExitTwoAndNothingWritten) {
     EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
     EXPECT_EQ(test::line_count(r.err), 1) << r.err;
     EXPECT_EQ(r.err.rfind(c.start, 0), 0u) << c.args << "\ngot: " << r.err;
-    EXPECT_EQ(d.pngs(), 0u) << c.args;
+    EXPECT_EQ(d.count(".png"), 0u) << c.args;
   }
 }
 
@@ -94,7 +71,7 @@ TEST(EnvironmentCli, BadEnvironmentIsOneLineExitTwoAndNothingWritten) {
 // circle (both backends): magenta where the arm at ψ = −70° touches the
 // post and on the circle; nothing magenta without --environment.
 TEST(EnvironmentCli, RenderDrawsThePostAndTheCollidedArc) {
-  TempDir d;
+  const test::TestDir d("swivel_env_cli");
   const std::string env = d.write("post.yaml", kPost);
   for (const std::string backend : {"gl", "embree"}) {
     const std::string out = d.file(backend + ".png"), plain = d.file(backend + "_plain.png");
@@ -119,14 +96,12 @@ TEST(EnvironmentCli, RenderDrawsThePostAndTheCollidedArc) {
 // contact, and the layout file lists the environment toggle; without
 // --environment no magenta anywhere.
 TEST(EnvironmentCli, GuiScreenshotShowsCollisionsByCause) {
-  if (!have_xvfb_run()) GTEST_SKIP() << "xvfb-run not found (apt-get install xvfb xauth): the GUI test needs an X server";
-  TempDir d;
+  if (!test::have_xvfb_run()) GTEST_SKIP() << "xvfb-run not found (apt-get install xvfb xauth): the GUI test needs an X server";
+  const test::TestDir d("swivel_env_cli");
   const std::string env = d.write("post.yaml", kPost);
   auto run = [&](const std::string& extra, const std::string& png) {
-    const std::string cmd = std::string("xvfb-run -a -s \"-screen 0 1600x1000x24\" ") + SWIVEL_BINARY + " gui " +
-                            kPose + " --camera -60,40 --size 1200x800 --frames 3 --screenshot " + png + extra +
-                            " > " + d.file("log.txt") + " 2>&1";
-    return std::system(cmd.c_str());
+    return test::run_swivel_under_xvfb("gui " + kPose + " --camera -60,40 --size 1200x800 --frames 3 --screenshot " + png + extra,
+                                       d.file("log.txt"));
   };
   const std::string layout = d.file("layout.txt");
   ASSERT_EQ(run(" --environment " + env + " --layout-file " + layout, d.file("env.png")), 0) << d.file("log.txt");

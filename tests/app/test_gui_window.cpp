@@ -22,13 +22,14 @@
 #include <string>
 
 #include "render/scene/image.hpp"
+#include "tests/support/cli_run.hpp"
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-bool have_xvfb_run() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+using swivel::test::have_xvfb_run;
 
 }  // namespace
 

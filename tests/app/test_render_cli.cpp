@@ -14,27 +14,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct OutDir {
-  fs::path path;
-  OutDir() {
-    path = fs::temp_directory_path() / ("swivel_render_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~OutDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  size_t count() const {
-    size_t n = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(path)) ++n;
-    return n;
-  }
-};
-
 const std::string kQ = "--q 0,0.5,0,-1.2,0,0.8,0";
 
 // A bad-input run: exit 2, exactly one line on stderr, nothing written.
-void expect_input_error(const std::string& args, const std::string& expected_start, const OutDir& out) {
+void expect_input_error(const std::string& args, const std::string& expected_start, const test::TestDir& out) {
   const test::CliResult r = test::run_swivel("render " + args);
   EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
   EXPECT_EQ(test::line_count(r.err), 1) << r.err;
@@ -45,7 +28,7 @@ void expect_input_error(const std::string& args, const std::string& expected_sta
 }  // namespace
 
 TEST(RenderCli, WritesPngsOfTheAskedSizeWithBothBackends) {
-  OutDir out;
+  const test::TestDir out("swivel_render_cli");
   for (const char* backend : {"embree", "gl"}) {
     const std::string png = out.file(std::string(backend) + ".png");
     const test::CliResult r =
@@ -68,7 +51,7 @@ TEST(RenderCli, WritesPngsOfTheAskedSizeWithBothBackends) {
 }
 
 TEST(RenderCli, StudyWritesANumberedSequence) {
-  OutDir out;
+  const test::TestDir out("swivel_render_cli");
   const test::CliResult r = test::run_swivel("render --study seed001 --frames 2 --backend embree --size 64x48 --spp 1 "
                                              "--overlays path,floor -o " + out.file("frame.png"));
   ASSERT_EQ(r.code, 0) << r.err;
@@ -80,7 +63,7 @@ TEST(RenderCli, StudyWritesANumberedSequence) {
 // Seed 000's own profile placement has no plan: the render falls back to the
 // best placement of its placement search and says so on stderr.
 TEST(RenderCli, StudyWithoutAPlanAtItsPlacementFallsBackToTheBestPlacement) {
-  OutDir out;
+  const test::TestDir out("swivel_render_cli");
   const std::string png = out.file("wall.png");
   const test::CliResult r = test::run_swivel("render --study seed000 --backend embree --size 64x48 --spp 1 "
                                              "--overlays path-arcs,plan,path -o " + png);
@@ -93,7 +76,7 @@ TEST(RenderCli, StudyWithoutAPlanAtItsPlacementFallsBackToTheBestPlacement) {
 }
 
 TEST(RenderCli, StudyDrawsPathArcsAtAChosenPathPointWithBothBackends) {
-  OutDir out;
+  const test::TestDir out("swivel_render_cli");
   for (const char* backend : {"embree", "gl"}) {
     const std::string png = out.file(std::string(backend) + ".png");
     const test::CliResult r = test::run_swivel(std::string("render --study seed001 --path-point -1 --arc-circles 6 --backend ") +
@@ -113,7 +96,7 @@ TEST(RenderCli, StudyDrawsPathArcsAtAChosenPathPointWithBothBackends) {
 }
 
 TEST(RenderCli, BadInputIsOneLineExitTwoAndNoFile) {
-  OutDir out;
+  const test::TestDir out("swivel_render_cli");
   const std::string o = " -o " + out.file("a.png");
   expect_input_error(kQ + " --size 12x10" + o, "--size: '12x10' is not a size (allowed: WxH, 16..8192", out);
   expect_input_error(kQ + " --size 640" + o, "--size: '640' is not a size", out);
@@ -148,7 +131,7 @@ TEST(RenderCli, BadInputIsOneLineExitTwoAndNoFile) {
 }
 
 TEST(RenderCli, FailedWriteLeavesNoPartialFile) {
-  OutDir out;
+  const test::TestDir out("swivel_render_cli");
   // The target is a folder: refused before rendering.
   fs::create_directories(out.path / "d.png");
   const test::CliResult r = test::run_swivel("render " + kQ + " --backend embree --size 32x32 --spp 1 -o " + out.file("d.png"));
