@@ -22,7 +22,7 @@ export LSAN_OPTIONS="suppressions=$root/tools/sanitizer/lsan.supp:print_suppress
 # in Release, about 7 min under ASan on 2 cores) only to read the PDF's text.
 # Report.BadStudyExitsTwoAndLeavesNoPdf runs its error path under ASan; the
 # Release run (tools/test.sh) runs all of them.
-slow_under_asan='^Report\.(EverySectionTitleIsInTheText|PathArcFiguresAreThereForBothStudies|FindingsCarryTheLibrarysNumbers)$'
+slow_under_asan='^Report\.(EverySectionTitleIsInTheText|PathArcFiguresAreThereForBothStudies|FindingsCarryTheLibrarysNumbers|ClearanceChartOfTheBestPlacementCarriesTheLibrarysNumbers)$'
 # Also excluded under ASan since the shipped studies run in their cell
 # (issue 15: table, wall, self-collision; ~20 s for seed 000 in Release, the
 # collision tests ~25x slower under ASan): the tests that run the whole seed
