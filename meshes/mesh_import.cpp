@@ -6,6 +6,9 @@
 #include <assimp/Importer.hpp>
 #include <stdexcept>
 
+#include "analysis/core/input_error.hpp"
+#include "analysis/core/one_line.hpp"
+
 namespace swivel {
 namespace {
 
@@ -67,6 +70,17 @@ ImportedMesh import_mesh(const std::string& path, const Vec3f& scale, double cre
   out.mesh = smooth_normals(raw, crease_deg);
   mark_closed(out.mesh);
   return out;
+}
+
+TriangleMesh import_shape_mesh(const ShapeSpec& spec) {
+  try {
+    return import_mesh(spec.mesh_file, Vec3f::Constant(static_cast<float>(spec.mesh_scale))).mesh;
+  } catch (const std::exception& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    throw InputError(one_line(spec.source_file + ":" + std::to_string(spec.line) + ": " + spec.key + ": cannot read mesh '" +
+                                  one_line(spec.mesh_file, 200) + "' (" + one_line(e.what(), 200) + ") (allowed: STL, OBJ, DAE, PLY, ... (assimp))",
+                              2000));
+  }
 }
 
 }  // namespace swivel

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "analysis/model/shape_spec.hpp"
 #include "meshes/mesh.hpp"
 
 namespace swivel {
@@ -21,5 +22,10 @@ struct ImportedMesh {
 // (smooth_normals). Throws std::runtime_error with assimp's reason (callers
 // add FILE:LINE).
 ImportedMesh import_mesh(const std::string& path, const Vec3f& scale = Vec3f::Ones(), double crease_deg = 40.0);
+
+// The mesh of a mesh shape from a robot, study or environment file
+// (spec.mesh_file at spec.mesh_scale); an unreadable file is InputError
+// "FILE:LINE: KEY: cannot read mesh '…' (…) (allowed: …)".
+TriangleMesh import_shape_mesh(const ShapeSpec& spec);
 
 }  // namespace swivel

@@ -1,7 +1,5 @@
 #include "meshes/tool_visual.hpp"
 
-#include "analysis/core/input_error.hpp"
-#include "analysis/core/one_line.hpp"
 #include "meshes/mesh_import.hpp"
 #include "meshes/primitives.hpp"
 
@@ -17,15 +15,7 @@ void add_tool_visual(RobotVisual& visual, const Robot& robot) {
         break;
       case ShapeSpec::Kind::Sphere: m = sphere(Vec3::Zero(), s.radius_m, 48, 24); break;
       case ShapeSpec::Kind::Mesh:
-        try {
-          m = import_mesh(s.mesh_file, Vec3f::Constant(static_cast<float>(s.mesh_scale))).mesh;
-        } catch (const std::exception& e) {
-          if (dynamic_cast<const InputError*>(&e)) throw;
-          throw InputError(one_line(s.source_file + ":" + std::to_string(s.line) + ": " + s.key + ": cannot read mesh '" +
-                                        one_line(s.mesh_file, 200) + "' (" + one_line(e.what(), 200) +
-                                        ") (allowed: STL, OBJ, DAE, PLY, ... (assimp))",
-                                    2000));
-        }
+        m = import_shape_mesh(s);
         break;
     }
     if (s.kind != ShapeSpec::Kind::Mesh) mark_closed(m);

@@ -316,16 +316,7 @@ CollisionShape collision_shape(const ShapeSpec& spec) {
       break;
     case ShapeSpec::Kind::Mesh: {
       s.kind = CollisionShape::Kind::Mesh;
-      TriangleMesh m;
-      try {
-        m = import_mesh(spec.mesh_file, Vec3f::Constant(static_cast<float>(spec.mesh_scale))).mesh;
-      } catch (const std::exception& e) {
-        if (dynamic_cast<const InputError*>(&e)) throw;
-        throw InputError(one_line(spec.source_file + ":" + std::to_string(spec.line) + ": " + spec.key + ": cannot read mesh '" +
-                                      one_line(spec.mesh_file, 200) + "' (" + one_line(e.what(), 200) +
-                                      ") (allowed: STL, OBJ, DAE, PLY, ... (assimp))",
-                                  2000));
-      }
+      const TriangleMesh m = import_shape_mesh(spec);
       for (const auto& v : m.positions) s.vertices.push_back(v.cast<double>());
       s.triangles = m.triangles;
       break;

@@ -48,6 +48,7 @@ struct Marcher {
   std::vector<signed char>& statics;
   std::vector<Cert> cert;
   std::vector<double> slack;  // per pair
+  std::vector<bool> exact;    // per pair: pair_distance is exact whatever rel_err (distance_is_exact)
   std::vector<int> moving_body;  // per part: its body index when it moves with ψ, -1 otherwise
 
   struct Event {
@@ -76,9 +77,9 @@ struct Marcher {
     // tangential approach a slack of 1e-6 m moves the boundary by up to
     // 3e-4 rad (docs/reliability.md).
     for (const CheckedPair& p : s.pairs) {
-      const ScenePart& b = s.parts[p.b];
-      const bool exact = distance_is_exact(s, p) && b.shapes[0].kind == CollisionShape::Kind::Sphere;
-      slack.push_back(exact ? o.exact_slack_m : o.distance_slack_m);
+      exact.push_back(distance_is_exact(s, p));
+      const bool closed_both = exact.back() && s.parts[p.b].shapes[0].kind == CollisionShape::Kind::Sphere;
+      slack.push_back(closed_both ? o.exact_slack_m : o.distance_slack_m);
     }
     world_centres.resize(s.parts.size());
     for (size_t i = 0; i < s.pairs.size(); ++i)
@@ -311,7 +312,7 @@ struct Marcher {
       }
       d = pair_distance(scene, p, poses, kInf, opt.rel_err);
       ++queries;
-      if (opt.rel_err > 0 && d < opt.exact_below_m + scene.env.padding_m && !distance_is_exact(scene, p)) {  // near: the exact distance
+      if (opt.rel_err > 0 && d < opt.exact_below_m + scene.env.padding_m && !exact[i]) {  // near: the exact distance
         d = pair_distance(scene, p, poses);
         ++queries;
       }

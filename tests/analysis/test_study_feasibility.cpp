@@ -92,7 +92,9 @@ TEST(StudyFeasibility, MapsAgreeWithTheIkSampledDirectly) {
   for (int c = 0; c < st.map_grid.cells(); ++c) {
     const Path p = placed_at(st.path, st.map_grid.x(c % st.map_grid.nx), st.map_grid.z(c / st.map_grid.nx));
     // Only a feasible verdict of the limits may change, and only to Collision.
-    if (plain.some_psi[c] != Cell::Feasible) EXPECT_EQ(m.some_psi[c], plain.some_psi[c]);
+    if (plain.some_psi[c] != Cell::Feasible) {
+      EXPECT_EQ(m.some_psi[c], plain.some_psi[c]);
+    }
     if (plain.some_psi[c] != Cell::Feasible) continue;
     EXPECT_TRUE(m.some_psi[c] == Cell::Feasible || m.some_psi[c] == Cell::Collision) << cell_name(m.some_psi[c]);
     // Fixed ψ: exactly the states at that ψ.
@@ -107,7 +109,9 @@ TEST(StudyFeasibility, MapsAgreeWithTheIkSampledDirectly) {
         ok = ok || all;
       }
       EXPECT_EQ(m.at_psi[k][c] == Cell::Feasible, ok) << "cell " << c << " psi " << k;
-      if (plain.at_psi[k][c] == Cell::Feasible && !ok) EXPECT_EQ(m.at_psi[k][c], Cell::Collision);
+      if (plain.at_psi[k][c] == Cell::Feasible && !ok) {
+        EXPECT_EQ(m.at_psi[k][c], Cell::Collision);
+      }
     }
     // Some ψ per point, on 1 mrad samples: a feasible cell has a clear ψ at
     // every point (sound); a collision cell has some point whose clear ψ
@@ -190,7 +194,9 @@ TEST(StudyFeasibility, LazyPlanIsClearAndAsGoodAsEveryClearConstantPsi) {
     for (const auto& s : constant.steps) EXPECT_TRUE(elbow_clear(st.robot, s.q, ceiling, -1));
     bool speed_ok = true;
     for (const auto& s : constant.steps) speed_ok = speed_ok && s.speed_ratio <= 1;
-    if (speed_ok) EXPECT_GE(plan.objective, constant.objective - 1e-9 * std::abs(constant.objective));
+    if (speed_ok) {
+      EXPECT_GE(plan.objective, constant.objective - 1e-9 * std::abs(constant.objective));
+    }
   }
   // Lazy: each state is tested at most once (plan and constant ψ share
   // nothing, so at most twice the lattice), and not all of them.
@@ -241,7 +247,9 @@ TEST(StudyFeasibility, ConstraintsHoldAlongThePlan) {
   }
   // The maps only lose feasible cells to the constraints.
   for (size_t c = 0; c < r.maps.some_psi.size(); ++c)
-    if (r.maps_as_posed->some_psi[c] != Cell::Feasible) EXPECT_NE(r.maps.some_psi[c], Cell::Feasible);
+    if (r.maps_as_posed->some_psi[c] != Cell::Feasible) {
+      EXPECT_NE(r.maps.some_psi[c], Cell::Feasible);
+    }
 }
 
 TEST(StudyFeasibility, PathAttachedObstacleMovesWithThePlacement) {

@@ -273,7 +273,9 @@ TEST(Tool, ACylinderToolReachesTheTableByHand) {
     // The tool's distance to the table is the tip's height 0.10 − L
     // (the lowest point of a cylinder: its lower cap, clearance.cpp).
     for (size_t i = 0; i < s.pairs.size(); ++i)
-      if (pair_name(s, int(i)) == "tool - floor") EXPECT_NEAR(pair_distance(s, s.pairs[i], part_poses(s, q)), 0.10 - L, 1e-9) << L;
+      if (pair_name(s, int(i)) == "tool - floor") {
+        EXPECT_NEAR(pair_distance(s, s.pairs[i], part_poses(s, q)), 0.10 - L, 1e-9) << L;
+      }
   }
   // Allowed, the table no longer counts; a box tool of the same reach does.
   Environment allowed = env;
