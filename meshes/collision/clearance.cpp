@@ -198,12 +198,13 @@ double fcl_pair_distance(const CollisionScene& scene, const CheckedPair& pair, c
   return distance(scene, pair, poses, std::numeric_limits<double>::infinity(), 0.0, false);
 }
 
-bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses) {
+bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double gjk_tolerance) {
   const ScenePart& A = scene.parts[pair.a];
   const ScenePart& B = scene.parts[pair.b];
   const Pose Ta = pose_of(A, poses);
   fcl::CollisionRequestd req;
   req.gjk_solver_type = fcl::GST_INDEP;
+  req.gjk_tolerance = gjk_tolerance;
   if (B.floor) {
     // The table as a 100 m box below floor_z (what a cell model gives a
     // sampling planner; FCL's Halfspace against a mesh visits every node of
@@ -256,14 +257,21 @@ bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair) {
   return by_cover(scene.parts[pair.a], scene.parts[pair.b]);
 }
 
-bool pair_touches(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses) {
-  const double pad = scene.env.padding_m;
+bool pair_within(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double gap) {
   const ScenePart &A = scene.parts[pair.a], &B = scene.parts[pair.b];
   if (!B.floor) {
-    const double d = cover_primitive_distance(A, pose_of(A, poses), B, pad, pad);
-    if (!std::isnan(d)) return d <= pad;
+    const double d = cover_primitive_distance(A, pose_of(A, poses), B, gap, gap);
+    if (!std::isnan(d)) return d <= gap;
   }
-  return pad > 0 ? pair_distance(scene, pair, poses) <= pad : pair_collides(scene, pair, poses);
+  if (!(gap > 0)) return pair_collides(scene, pair, poses);
+  // FCL's traversal with rel_err = 1 prunes much more and still bounds the
+  // true distance from below (pair_distance): most pairs end here.
+  if (pair_distance(scene, pair, poses, gap, 1.0) > gap) return false;
+  return pair_distance(scene, pair, poses) <= gap;
+}
+
+bool pair_touches(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses) {
+  return pair_within(scene, pair, poses, scene.env.padding_m);
 }
 
 Clearance clearance(const CollisionScene& scene, const Joints& q) {
@@ -280,11 +288,11 @@ Clearance clearance(const CollisionScene& scene, const Joints& q) {
   return c;
 }
 
-bool fcl_in_collision(const CollisionScene& scene, const Joints& q, int* pair) {
+bool fcl_in_collision(const CollisionScene& scene, const Joints& q, int* pair, double gjk_tolerance) {
   const PartPoses poses = part_poses(scene, q);
   for (size_t i = 0; i < scene.pairs.size(); ++i) {
     const bool hit = scene.env.padding_m > 0 ? fcl_pair_distance(scene, scene.pairs[i], poses) <= scene.env.padding_m
-                                             : pair_collides(scene, scene.pairs[i], poses);
+                                             : pair_collides(scene, scene.pairs[i], poses, gjk_tolerance);
     if (hit) {
       if (pair) *pair = static_cast<int>(i);
       return true;

@@ -32,8 +32,15 @@ double pair_distance(const CollisionScene& scene, const CheckedPair& pair, const
 // spheres too: the reference the tests compare pair_distance with.
 double fcl_pair_distance(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
 // FCL's collision test of a pair (the floor as a 100 m FCL box below floor_z): the
-// sampling reference, independent of pair_distance.
-bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
+// sampling reference, independent of pair_distance. Its GJK/EPA run to
+// `gjk_tolerance`: FCL's own default, 1e-6 m, calls a mesh and a cylinder
+// in contact up to ~1e-6 m apart (seen at 2.3e-7 and 7.3e-7 m by FCL's
+// distance and ours), which blurs the boundary of a slow, nearly
+// tangential approach by up to 3e-4 rad (docs/reliability.md).
+constexpr double kReferenceGjkTolerance = 1e-9;
+constexpr double kFclDefaultGjkTolerance = 1e-6;  // what a sampling planner runs with (the benchmark's peer)
+bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses,
+                   double gjk_tolerance = kReferenceGjkTolerance);
 
 // For a mesh part against a cylinder or sphere obstacle: how deep the
 // deepest vertex of the part lies inside the solid (its distance to the
@@ -50,6 +57,11 @@ bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair);
 // first triangle within padding; other pairs by pair_collides (padding 0)
 // or pair_distance. The tests hold it to FCL's answer.
 bool pair_touches(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
+// The exact test "closer than gap" (≥ 0) of one pair, the same way: by the
+// cover where it can be, FCL's collision test for gap 0, else FCL's cheap
+// lower bound (rel_err = 1) first and the exact distance only when that
+// does not already prove the gap.
+bool pair_within(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double gap);
 
 struct Clearance {
   double distance_m = std::numeric_limits<double>::infinity();  // +inf when nothing is checked
@@ -69,7 +81,8 @@ bool in_collision(const CollisionScene& scene, const Joints& q, int* pair = null
 // floor a 100 m box; distances when padding > 0): the reference the tests
 // and the benchmark sample with, independent of the covers and of
 // pair_distance.
-bool fcl_in_collision(const CollisionScene& scene, const Joints& q, int* pair = nullptr);
+bool fcl_in_collision(const CollisionScene& scene, const Joints& q, int* pair = nullptr,
+                      double gjk_tolerance = kReferenceGjkTolerance);
 // True when the sphere covers prove pair `pair` farther apart than `gap`.
 bool covers_apart(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double gap);
 

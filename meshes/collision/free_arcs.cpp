@@ -68,14 +68,11 @@ struct Marcher {
       if (b >= 1 && b <= 6) moving_body[i] = b;
     }
     cert.resize(s.pairs.size());
-    // The slack subtracted from a pair's distances. FCL's collide(), the
-    // reference "in collision", runs GJK with a tolerance and calls contact
-    // at distances up to ~1e-6 m (mesh against cylinder: 2.3e-7 m apart by
-    // FCL's own distance and ours); the slack covers it. Only a mesh
+    // The slack subtracted from a pair's distances: the GJK tolerance of
+    // FCL's distances and of its collision test, the reference "in
+    // collision" (both 1e-9 m, clearance.cpp), and rounding. Only a mesh
     // against a sphere is in closed form on both sides (FCL's
-    // sphere–triangle test is exact): rounding alone. Near a slow, nearly
-    // tangential approach a slack of 1e-6 m moves the boundary by up to
-    // 3e-4 rad (docs/reliability.md).
+    // sphere–triangle test is exact): rounding alone.
     for (const CheckedPair& p : s.pairs) {
       exact.push_back(distance_is_exact(s, p));
       const bool closed_both = exact.back() && s.parts[p.b].shapes[0].kind == CollisionShape::Kind::Sphere;

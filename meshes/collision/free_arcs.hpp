@@ -51,7 +51,9 @@ struct FreeArcOptions {
   // exact_below_m) the exact distance is taken.
   double rel_err = 1.0;
   double exact_below_m = 0.01;
-  double distance_slack_m = 1e-6;       // subtracted from every FCL distance (GJK and rounding)
+  // Subtracted from every distance: FCL's GJK (distances and the reference
+  // collision test, both to 1e-9 m) and rounding.
+  double distance_slack_m = 1e-8;
   // The same where both our distance and FCL's collision test are in
   // closed form (meshes against spheres).
   double exact_slack_m = 1e-9;

@@ -49,8 +49,7 @@ bool SceneCollision::pair_hit(size_t i, const PartPoses& poses, PartPoses& moved
   const PartPoses& at = poses_for(pair.b, poses, moved);  // pairs: a is the robot part
   const double within = std::max(min_distance_m, sc.env.padding_m);
   if (covers_apart(sc, pair, at, within)) return false;  // the sphere covers prove the gap (clearance.hpp)
-  if (within > 0) return pair_distance(sc, pair, at, within) <= within;
-  return pair_collides(sc, pair, at);
+  return pair_within(sc, pair, at, within);
 }
 
 std::string SceneCollision::pair_name(size_t i) const {

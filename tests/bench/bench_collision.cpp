@@ -51,9 +51,11 @@ obstacles:
 }
 
 // The sampled answer: per configuration, the in-limit 1° samples that do not
-// collide — by FCL's collide() of every pair (the peers' way) or, `fast`, by
-// swivel's in_collision() (sphere-cover rejects first, then FCL).
-std::array<std::vector<char>, 8> sampled(const CollisionScene& s, const SwivelForms& f, size_t* checks, bool fast = false) {
+// collide — by FCL's collide() of every pair (the peers' way: FCL's default
+// GJK tolerance when timed, the tests' tight one for the checks) or,
+// `fast`, by swivel's in_collision() (sphere-cover rejects first, then FCL).
+std::array<std::vector<char>, 8> sampled(const CollisionScene& s, const SwivelForms& f, size_t* checks, bool fast = false,
+                                         double gjk_tolerance = kReferenceGjkTolerance) {
   std::array<std::vector<char>, 8> free;
   for (int k = 0; k < 360; ++k) {
     const double psi = -kPi + k * (2 * kPi / 360);
@@ -61,7 +63,7 @@ std::array<std::vector<char>, 8> sampled(const CollisionScene& s, const SwivelFo
     for (int gc = 0; gc < 8; ++gc) {
       bool ok = sols[gc].within_limits;
       if (ok) {
-        ok = fast ? !in_collision(s, sols[gc].q) : !fcl_in_collision(s, sols[gc].q);
+        ok = fast ? !in_collision(s, sols[gc].q) : !fcl_in_collision(s, sols[gc].q, nullptr, gjk_tolerance);
         if (checks) ++*checks;
       }
       free[gc].push_back(ok);
@@ -193,7 +195,7 @@ void BM_CollisionSampled360x8(benchmark::State& state) {
   if (!d.scene) return state.SkipWithError("no URDF");
   for (auto _ : state) {
     const SwivelForms f = swivel_forms(d.scene->robot, d.pose);
-    const auto smp = sampled(*d.scene, f, nullptr);
+    const auto smp = sampled(*d.scene, f, nullptr, false, kFclDefaultGjkTolerance);
     benchmark::DoNotOptimize(smp.data());
   }
 }
