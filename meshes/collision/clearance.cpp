@@ -52,6 +52,17 @@ double floor_distance(const ScenePart& part, const Pose& T, double floor_z) {
   return lowest - floor_z;
 }
 
+// A part whose cover leaves are all mesh triangles (no primitive leaves).
+bool meshes_only(const ScenePart& p) {
+  return !p.cover.empty() && std::none_of(p.cover.begin(), p.cover.end(), [](const CoverNode& n) { return n.children == 0 && n.primitive >= 0; });
+}
+
+// The ball around a triangle: its centroid, out to its farthest vertex.
+CoverSphere triangle_ball(const Triangle3& t) {
+  const Vec3 c = (t[0] + t[1] + t[2]) / 3.0;
+  return {c, std::max({(t[0] - c).norm(), (t[1] - c).norm(), (t[2] - c).norm()}) + 1e-12};
+}
+
 // A part covered by mesh leaves only, against one cylinder or sphere obstacle.
 bool by_cover(const ScenePart& A, const ScenePart& B) {
   if (B.body >= 0 || B.floor || B.shapes.size() != 1 || A.cover.empty()) return false;
@@ -89,10 +100,8 @@ double cover_primitive_distance(const ScenePart& A, const Pose& Ta, const SceneP
     if (node.children == 0) {
       for (int t = node.first_triangle; t < node.first_triangle + node.triangles; ++t) {
         const Triangle3& tri = A.cover_triangles[t];
-        // The triangle's ball first: a lower bound.
-        const Vec3 c = (tri[0] + tri[1] + tri[2]) / 3.0;
-        const double r = std::max({(tri[0] - c).norm(), (tri[1] - c).norm(), (tri[2] - c).norm()}) + 1e-12;
-        if (pruned(ball_primitive_distance(c, r, sh, rel))) continue;
+        const CoverSphere ball = triangle_ball(tri);  // a lower bound first
+        if (pruned(ball_primitive_distance(ball.centre, ball.radius, sh, rel))) continue;
         double d;
         if (cylinder) {
           const Triangle3 local{to_solid * (tri[0] - rel.p), to_solid * (tri[1] - rel.p), to_solid * (tri[2] - rel.p)};
@@ -130,6 +139,90 @@ double cover_primitive_distance(const ScenePart& A, const Pose& Ta, const SceneP
     for (int i = 0; i < k; ++i) stack.push_back(kids[i]);
   }
   return best;
+}
+
+// A triangle with what the cheap lower bounds of triangles_within() need.
+struct BoundedTriangle {
+  Triangle3 v;
+  CoverSphere ball;  // its centroid, out to its farthest vertex
+  Vec3 n;            // unit normal (zero for a degenerate triangle)
+};
+
+BoundedTriangle bounded(const Triangle3& t) {
+  BoundedTriangle b{t, {(t[0] + t[1] + t[2]) / 3.0, 0.0}, (t[1] - t[0]).cross(t[2] - t[0])};
+  b.ball.radius = std::max({(t[0] - b.ball.centre).norm(), (t[1] - b.ball.centre).norm(), (t[2] - b.ball.centre).norm()}) + 1e-12;
+  const double len = b.n.norm();
+  b.n = len > 0 ? Vec3(b.n / len) : Vec3::Zero();
+  return b;
+}
+
+// A lower bound of the distance of two triangles: their extents along a
+// unit direction u are intervals, and the gap between the intervals is a
+// lower bound (any two points are at least that far apart along u).
+double gap_along(const Vec3& u, const Triangle3& a, const Triangle3& b) {
+  const double a0 = u.dot(a[0]), a1 = u.dot(a[1]), a2 = u.dot(a[2]);
+  const double b0 = u.dot(b[0]), b1 = u.dot(b[1]), b2 = u.dot(b[2]);
+  return std::max(std::min({b0, b1, b2}) - std::max({a0, a1, a2}), std::min({a0, a1, a2}) - std::max({b0, b1, b2}));
+}
+
+// Two triangles are within `gap` when one of the six edge–triangle
+// distances is: a nearest pair of two triangles has a point on an edge of
+// one of them (two interior nearest points need parallel planes, and then
+// an edge point is nearest too), and crossing triangles have an edge
+// crossing the other (distance 0). The gaps along the two normals and the
+// line of the centroids reject most pairs first.
+bool triangles_within(const BoundedTriangle& a, const BoundedTriangle& b, double gap) {
+  const Vec3 d = b.ball.centre - a.ball.centre;
+  const double dn = d.norm();
+  if (dn - a.ball.radius - b.ball.radius > gap) return false;
+  if (dn > 0 && gap_along(d / dn, a.v, b.v) > gap) return false;
+  if (gap_along(a.n, a.v, b.v) > gap || gap_along(b.n, a.v, b.v) > gap) return false;
+  for (int e = 0; e < 3; ++e)
+    if (segment_triangle(a.v[e], a.v[(e + 1) % 3], b.v).distance <= gap || segment_triangle(b.v[e], b.v[(e + 1) % 3], a.v).distance <= gap)
+      return true;
+  return false;
+}
+
+// Two robot parts made of meshes: is some pair of their triangles within
+// `gap`? Depth first over the two sphere trees (b's in a's frame): node
+// pairs whose balls are farther apart than gap are pruned, so are triangle
+// pairs that the bounds above separate; the rest get the closed-form test.
+// It stops at the first pair within gap. Meshes as surfaces, as FCL takes
+// them.
+bool cover_meshes_within(const ScenePart& A, const Pose& Ta, const ScenePart& B, const Pose& Tb, double gap) {
+  const Pose rel = compose(inverse(Ta), Tb);  // b's frame to a's
+  auto ball_b = [&](int n) { return CoverSphere{rel.R * B.cover[n].sphere.centre + rel.p, B.cover[n].sphere.radius}; };
+  auto apart = [gap](const CoverSphere& x, const CoverSphere& y) { return (x.centre - y.centre).norm() - x.radius - y.radius > gap; };
+  std::vector<BoundedTriangle> tb;
+  std::vector<std::pair<int, int>> stack{{0, 0}};
+  while (!stack.empty()) {
+    const auto [na, nb] = stack.back();
+    stack.pop_back();
+    const CoverNode &a = A.cover[na], &b = B.cover[nb];
+    const CoverSphere leaf_b = ball_b(nb);
+    if (apart(a.sphere, leaf_b)) continue;
+    if (a.children == 0 && b.children == 0) {
+      tb.clear();
+      for (int t = b.first_triangle; t < b.first_triangle + b.triangles; ++t) {
+        const Triangle3& x = B.cover_triangles[t];
+        const Triangle3 moved{rel.R * x[0] + rel.p, rel.R * x[1] + rel.p, rel.R * x[2] + rel.p};
+        if (!apart(triangle_ball(moved), a.sphere)) tb.push_back(bounded(moved));
+      }
+      for (int i = a.first_triangle; i < a.first_triangle + a.triangles; ++i) {
+        if (apart(triangle_ball(A.cover_triangles[i]), leaf_b)) continue;  // farther than gap from all of b's leaf
+        const BoundedTriangle ta = bounded(A.cover_triangles[i]);
+        for (const BoundedTriangle& t : tb)
+          if (triangles_within(ta, t, gap)) return true;
+      }
+      continue;
+    }
+    if (b.children == 0 || (a.children > 0 && a.sphere.radius >= b.sphere.radius)) {
+      for (int c = a.first_child; c < a.first_child + a.children; ++c) stack.push_back({c, nb});
+    } else {
+      for (int c = b.first_child; c < b.first_child + b.children; ++c) stack.push_back({na, c});
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -263,6 +356,7 @@ bool pair_within(const CollisionScene& scene, const CheckedPair& pair, const Par
     const double d = cover_primitive_distance(A, pose_of(A, poses), B, gap, gap);
     if (!std::isnan(d)) return d <= gap;
   }
+  if (B.body >= 0 && meshes_only(A) && meshes_only(B)) return cover_meshes_within(A, pose_of(A, poses), B, pose_of(B, poses), gap);
   if (!(gap > 0)) return pair_collides(scene, pair, poses);
   // FCL's traversal with rel_err = 1 prunes much more and still bounds the
   // true distance from below (pair_distance): most pairs end here.

@@ -428,6 +428,52 @@ TEST(Clearance, InCollisionIsFclsAnswer) {
   }
 }
 
+// pair_within(gap) of the arm's own link pairs (the sphere trees and the
+// closed-form triangle test) is FCL's exact distance d compared with gap:
+// gaps 0, 2 cm and 10 cm, and d ± 1e-6 m (the answer flips there), on the
+// built-in model and, where present, the URDF's collision meshes. Pairs
+// within 1e-9 m of a gap are skipped (FCL's rounding against ours).
+TEST(Clearance, PairWithinIsFclsDistanceAgainstTheGap) {
+  const Robot& r = iiwa7();
+  std::vector<CollisionModel> models{builtin_collision_model(r, 0.02)};
+  const std::string urdf = test::shared_urdf("iiwa7");
+  if (!urdf.empty()) models.push_back(urdf_collision_model(urdf, r));
+  else std::printf("[pair_within] ../shared/robots/iiwa7 missing: built-in model only\n");
+  for (const CollisionModel& m : models) {
+    const CollisionScene s = make_scene(r, m, three_obstacles(0.0));
+    std::mt19937_64 rng(21);
+    int within = 0, apart = 0, touching = 0;
+    for (int t = 0; t < 60; ++t) {
+      const PartPoses at_q = part_poses(s, test::random_q_within(r, rng));
+      for (const CheckedPair& p : s.pairs) {
+        if (s.parts[p.b].body < 0) continue;  // link pairs
+        // The arm within its limits hardly touches itself: from t = 40 on, b
+        // is moved onto a's frame (up to 0.3 m off), where they overlap or
+        // nearly so.
+        PartPoses poses = at_q;
+        if (t >= 40) {
+          std::normal_distribution<double> n;
+          poses.body[s.parts[p.b].body].p = at_q.body[s.parts[p.a].body].p + Vec3(n(rng), n(rng), n(rng)).normalized() * 0.015 * (t - 40);
+        }
+        const double d = fcl_pair_distance(s, p, poses);
+        std::vector<double> gaps{0.0, 0.02, 0.1};
+        if (d > 2e-6) gaps.insert(gaps.end(), {d - 1e-6, d + 1e-6});
+        touching += d <= 0;
+        for (double gap : gaps) {
+          if (std::abs(d - gap) < 1e-9 || (gap == 0 && d <= 0 && d > -1e-9)) continue;
+          const bool expect = d <= gap;
+          EXPECT_EQ(pair_within(s, p, poses, gap), expect) << m.source << " " << s.name(p.a) << "-" << s.name(p.b) << " d " << d << " gap " << gap;
+          (expect ? within : apart) += 1;
+        }
+      }
+    }
+    std::printf("[pair_within] %s: %d within, %d apart, %d pairs touching\n", m.source.c_str(), within, apart, touching);
+    EXPECT_GT(within, 200) << m.source;
+    EXPECT_GT(apart, 500) << m.source;
+    EXPECT_GT(touching, 3) << m.source;
+  }
+}
+
 // A sphere on the elbow circle: with the arm reduced to a ball of radius ρ
 // at the elbow E (body 3's origin), the ball touches an obstacle sphere of
 // radius R centred on E(ψc) exactly where 2 r_e sin(|ψ − ψc| / 2) = R + ρ,
