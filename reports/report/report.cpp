@@ -120,8 +120,9 @@ ReportInfo write_report(const std::string& pdf_path, const ReportOptions& option
   std::vector<StudyRun> runs;
   runs.reserve(options.studies.size());
   for (const auto& spec : options.studies) {
-    runs.push_back({load_study(spec), {}});
-    runs.back().study.collision = study_environment(runs.back().study);  // issue 15: the study's cell, if any
+    runs.push_back({load_study(spec), {}, nullptr});
+    runs.back().cell = study_environment(runs.back().study);  // issue 15: the study's cell, if any
+    runs.back().study.collision = runs.back().cell;
   }
   // The pose analysis: the last study that allows all eight configurations, else the last.
   const StudyRun* pose_run = &runs.back();

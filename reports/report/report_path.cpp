@@ -49,14 +49,6 @@ std::vector<LegendEntry> category_legend(const Study& st) {
   return e;
 }
 
-// The cell's description names its file: the name is enough here.
-std::string cell_name(const Study& st) {
-  std::string d = st.collision->describe();
-  const size_t slash = d.rfind('/', d.find(','));
-  if (slash != std::string::npos) d = d.substr(slash + 1);
-  return d;
-}
-
 // What the study's states must satisfy beyond the joint limits, in words.
 std::string cell_text(const Study& st) {
   std::string t;
@@ -98,6 +90,14 @@ std::vector<PairRun> pair_runs(const Plan& plan) {
 std::string point_range(size_t a, size_t b) { return a == b ? std::to_string(a) : std::to_string(a) + "–" + std::to_string(b); }
 
 }  // namespace
+
+// The cell's description names its file: the name is enough here.
+std::string cell_name(const Study& st) {
+  std::string d = st.collision->describe();
+  const size_t slash = d.rfind('/', d.find(','));
+  if (slash != std::string::npos) d = d.substr(slash + 1);
+  return d;
+}
 
 std::optional<ClearanceFigure> clearance_figure(const Study& st, const ProfileResults& pr, const std::string& where) {
   if (!st.collision || !has_plan(pr) || !pr.plan.has_clearance) return std::nullopt;

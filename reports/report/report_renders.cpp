@@ -7,6 +7,7 @@
 #include "analysis/kinematics/kinematics.hpp"
 #include "render/embree/embree_renderer.hpp"
 #include "meshes/builtin_iiwa.hpp"
+#include "render/scene/environment_overlay.hpp"
 #include "render/scene/overlay_assembly.hpp"
 #include "render/scene/renderer.hpp"
 #include "render/scene/scene_builder.hpp"
@@ -43,6 +44,13 @@ std::vector<charts::LegendEntry> path_arc_legend() {
           LegendEntry::of_line("plan: the elbow's curve", LineStyle{rgb(pal::plan), {}, 3.0}),
           LegendEntry::of_line("pointwise optimum", LineStyle{rgb(pal::optimum), {}, 2.0}),
           LegendEntry::of_line("best constant ψ", LineStyle{rgb(pal::constant), {}, 2.0})};
+}
+
+// With a cell, the ψ within the joint limits that collide get their own colour.
+std::vector<charts::LegendEntry> path_arc_legend(bool cell) {
+  auto l = path_arc_legend();
+  if (cell) l.insert(l.begin() + 1, charts::LegendEntry::of_line("in collision (within the limits)", charts::LineStyle{rgb(path_arc_palette::collision), {}, 3.0}));
+  return l;
 }
 
 // Renders as a Cairo image surface painted into `area` (aspect kept).
@@ -93,24 +101,39 @@ std::vector<RenderedPair> render_plans(const std::vector<StudyRun>& runs, const 
     } else {
       visual = builtin_iiwa_visual(run.study.robot, BuiltinModelOptions{0.008});
     }
+    // The study's cell where the shown plan's path lies (its path-attached
+    // obstacles moved with it), drawn instead of the decorative plate.
+    std::optional<CollisionScene> cell;
+    std::optional<EnvironmentOverlay> env;
+    if (run.cell) {
+      cell = run.cell->scene_at(path_motion(run.study.path, pr.path));
+      env = environment_overlay(cell->env);
+    }
+    const bool plate = thin_wall && !cell;
     SceneOptions so;
-    so.overlays = parse_overlays(thin_wall ? "elbow,arcs,stiffness,path,floor,plate" : "elbow,arcs,stiffness,path,floor");
+    so.overlays = parse_overlays(std::string("elbow,arcs,stiffness,path,floor") + (plate ? ",plate" : "") + (cell ? ",environment" : ""));
     so.aspect = double(rs.width) / rs.height;
     so.camera.azimuth_deg = -60;
     so.camera.elevation_deg = 20;
     RenderedPair pair;
     pair.run = &run;
     pair.model = model;
-    pair.overlays = thin_wall ? "elbow circle with ψ marker and the S–E–W triangle, the feasible arcs of the drawn "
-                                "configuration on the circle (green feasible, red not), the compliance ellipsoid at "
-                                "the flange, the path with its end frames, the thin wall (plate and roller) and the floor"
-                              : "elbow circle with ψ marker and the S–E–W triangle, the feasible arcs of the drawn "
-                                "configuration on the circle (green feasible, red not), the compliance ellipsoid at "
-                                "the flange, the path with its end frames and the floor";
+    pair.overlays = std::string("elbow circle with ψ marker and the S–E–W triangle, the feasible arcs of the drawn "
+                                "configuration on the circle (green feasible, red beyond a joint limit") +
+                    (cell ? ", magenta in collision" : "") +
+                    "), the compliance ellipsoid at the flange, the path with its end frames" +
+                    (plate ? ", the thin wall (plate and roller) and the floor"
+                           : cell ? " and the study's cell (" + cell_name(run.study) + (cell->env.obstacles.empty() ? ")" : "; obstacles translucent grey)")
+                                  : " and the floor");
     for (int end = 0; end < 2; ++end) {
       const PlanStep& step = end ? pr.plan.steps.back() : pr.plan.steps.front();
       OverlayData d = overlays_for(run.study, pr, step.q, so.overlays);
-      if (thin_wall) d.plate = default_plate(d.flange);
+      if (plate) d.plate = default_plate(d.flange);
+      if (cell) {
+        d.environment = env;
+        d.environment->colliding = colliding_obstacles(*cell, step.q);
+        if (!d.arcs.empty()) mark_arc_collisions(d.arcs, *cell, swivel_forms(run.study.robot, flange_pose(run.study.robot, step.q), run.study.reference));
+      }
       const Scene scene = build_scene(visual, run.study.robot, step.q, d, so);
       (end ? pair.end : pair.start) = renderer->render(scene, rs);
     }
@@ -120,7 +143,9 @@ std::vector<RenderedPair> render_plans(const std::vector<StudyRun>& runs, const 
       SceneOptions ao = so;
       ao.overlays = parse_overlays("path-arcs,arc-groups,plan,plan-optimum,plan-constant,path,floor");
       ao.robot_opacity = kPlanRobotOpacity;  // the plan's elbow runs inside the arm's elbow joint
-      const PathArcsOverlay arcs = path_arcs_overlay(run.study, pr, kArcCircles);
+      PathArcsOverlay arcs = path_arcs_overlay(run.study, pr, kArcCircles);
+      if (cell) mark_path_collisions(arcs, *cell, pr.path.poses, run.study.reference);
+      pair.cell = cell.has_value();
       ao.camera = path_arcs_camera(arcs, ao.camera);
       pair.arcs_camera = ao.camera;
       for (const PathCircle& c : arcs.circles) pair.arc_points.push_back(c.point);
@@ -171,7 +196,7 @@ void add_render_section(Document& doc, const std::vector<RenderedPair>& renders)
             "), study ψ. Overlays: " + r.overlays + ". Camera azimuth −60°, elevation 20°; " +
             std::to_string(r.start.width) + " × " + std::to_string(r.start.height) + " pixels.");
     if (r.arcs_start.width == 0) continue;
-    const auto legend = path_arc_legend();
+    const auto legend = path_arc_legend(r.cell);
     const double legend_h = 30;
     doc.figure(
         h + legend_h,
@@ -187,8 +212,9 @@ void add_render_section(Document& doc, const std::vector<RenderedPair>& renders)
             "fig. 4.19), at x = " + fixed(pr.x_m, 3) + " m, z = " + fixed(pr.z_m, 3) + " m; left, the arm at the first "
             "path point, right, at the last. The elbow circle of the flange pose at " +
             std::to_string(r.arc_points.size()) + " of the " + std::to_string(pr.path.poses.size()) +
-            " path points, blue where the plan's configuration keeps every joint within its limits, black where an "
-            "arm joint 1–4 leaves them and grey where only a wrist joint 5–7 does; through the circles the elbow's "
+            " path points, blue where the plan's configuration keeps every joint within its limits" +
+            (r.cell ? std::string(" and the arm clear of the cell, magenta where it is within them but collides") : std::string()) +
+            ", black where an arm joint 1–4 leaves them and grey where only a wrist joint 5–7 does; through the circles the elbow's "
             "curve along the plan (red, a bead at the plan's ψ on each circle), along the pointwise optimum "
             "(purple; cut where the arm could not follow it within the joint-speed limits) and at the best constant ψ (green" +
             (pr.best_constant.found ? std::string(")")

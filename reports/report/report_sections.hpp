@@ -10,6 +10,7 @@
 #include "analysis/redundancy/arcs.hpp"
 #include "analysis/studies/shown_profile.hpp"
 #include "analysis/studies/study_results.hpp"
+#include "meshes/collision/study_environment.hpp"
 #include "analysis/redundancy/sweep.hpp"
 #include "render/scene/image.hpp"
 #include "render/scene/scene_builder.hpp"
@@ -25,6 +26,7 @@ constexpr double kDeg = 180.0 / kPi;
 struct StudyRun {
   Study study;
   StudyResults results;
+  std::shared_ptr<const SceneCollision> cell;  // the study's cell (study.collision), null without one
   // The placement whose profile the report shows in full and renders:
   // shown_profile() (analysis/studies/shown_profile.hpp), the best placement
   // when there is one with a plan, else the study's own.
@@ -107,7 +109,12 @@ struct RenderedPair {
   std::vector<int> arc_points;
   CameraSpec arcs_camera;
   std::string model;  // "the built-in iiwa model" or "the meshes of URDF FILE"
+  bool cell = false;  // drawn in the study's cell (collided ψ in their own colour)
 };
+// The study's cell in a caption: its description with the file's name
+// only (study.collision set).
+std::string cell_name(const Study& st);
+
 std::vector<RenderedPair> render_plans(const std::vector<StudyRun>& runs, const ReportOptions& options);
 void add_render_section(Document& doc, const std::vector<RenderedPair>& renders);
 
