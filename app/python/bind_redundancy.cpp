@@ -1,12 +1,17 @@
-// swivel.arcs, arcs_all, arcs_batch and sweep: the library calls of
-// `swivel arcs` and `swivel sweep` (app/cli/cmd_arcs.cpp, cmd_sweep.cpp).
+// swivel.arcs, arcs_all, arcs_batch, free_arcs and sweep: the library calls
+// of `swivel arcs` and `swivel sweep` (app/cli/cmd_arcs.cpp, cmd_sweep.cpp),
+// with a collision environment as their --environment / --urdf (issue 15).
 #include <pybind11/stl.h>
+
+#include <optional>
 
 #include "analysis/core/input_error.hpp"
 #include "analysis/metrics/sweep_figures.hpp"
 #include "analysis/redundancy/arcs.hpp"
 #include "app/python/bindings.hpp"
 #include "app/python/convert.hpp"
+#include "meshes/collision/clearance.hpp"
+#include "meshes/collision/free_arcs.hpp"
 
 namespace swivel::py {
 
@@ -30,6 +35,17 @@ std::array<IntervalSet, 8> pose_arcs(const Robot& robot, const Pose& pose, PsiRe
   const FeasibleArcs arcs = feasible_arcs(robot, forms);
   for (int gc = 0; gc < 8; ++gc) out[gc] = select(arcs.gc[gc], joints);
   return out;
+}
+
+// The collision scene of an environment file and the arm's collision model
+// (the URDF's <collision> geometry, else the built-in link shapes), as the
+// CLI's --environment / --urdf; none without an environment.
+std::optional<CollisionScene> cell_of(const Robot& robot, const pyb::object& environment, const std::string& urdf) {
+  if (environment.is_none()) {
+    if (!urdf.empty()) throw InputError("urdf: only with environment (allowed: environment=FILE, urdf=FILE)");
+    return std::nullopt;
+  }
+  return make_scene(robot, collision_model_for(robot, urdf), read_environment(pyb::str(environment)));
 }
 
 pyb::array_t<double> rows_array(const std::vector<double>& v, int gcs, size_t n) {
@@ -99,9 +115,58 @@ void bind_redundancy(pyb::module_& m) {
       "eqs. (53)-(74)), empty where out of reach; releases the GIL while computing.");
 
   m.def(
+      "free_arcs",
+      [](const Robot& r, const pyb::object& pose, const pyb::object& environment, const std::string& urdf, const std::string& joints,
+         const std::string& ref) {
+        const Pose p = as_pose(pose);
+        check_joints(joints);
+        const std::optional<CollisionScene> scene = cell_of(r, environment, urdf);
+        if (!scene) throw InputError("environment: missing (allowed: the path of an environment file)");
+        FreeArcs fa;
+        {
+          pyb::gil_scoped_release release;
+          const SwivelForms forms = swivel_forms(r, p, as_reference(ref));
+          FreeArcOptions fo;
+          fo.joints = joints;
+          if (forms.reach == Reach::Ok) fa = free_arcs(*scene, forms, feasible_arcs(r, forms), fo);
+        }
+        pyb::list out;
+        for (const CollisionArcs& a : fa.gc) {
+          pyb::list blocked;
+          for (const BlockedArc& b : a.collisions) {
+            pyb::dict d;
+            d["from"] = b.psi.lo;
+            d["to"] = b.psi.hi;
+            d["pair"] = pyb::make_tuple(b.a, b.b);
+            pyb::list pairs;
+            for (const auto& pr : b.pairs) pairs.append(pyb::make_tuple(pr.first, pr.second));
+            d["pairs"] = pairs;
+            d["grazing"] = b.grazing;
+            blocked.append(d);
+          }
+          pyb::dict g;
+          g["limits"] = to_array(a.limits);
+          g["free"] = to_array(a.free);
+          g["collisions"] = blocked;
+          out.append(g);
+        }
+        return out;
+      },
+      pyb::arg("robot"), pyb::arg("pose"), pyb::arg("environment"), pyb::arg("urdf") = "", pyb::arg("joints") = "all",
+      pyb::arg("psi_ref") = "shimizu",
+      "free_arcs(robot, pose, environment, urdf='', joints='all', psi_ref='shimizu') -> list of 8 dicts, index gc\n\n"
+      "The certified collision-free psi arcs (rad) of every configuration in the environment file's cell\n"
+      "(docs/collision.md): limits (n, 2), the joint-limit arcs (seed 000 eqs. (53)-(74)); free (m, 2), the\n"
+      "part of them where no checked pair comes within padding_m, every boundary to 1e-4 rad and no free\n"
+      "psi in collision; collisions, the rest, as dicts {from, to, pair: (a, b), pairs, grazing}. urdf:\n"
+      "collide with that URDF's <collision> geometry (default: the built-in link shapes). The same numbers\n"
+      "as `swivel arcs --environment FILE [--urdf FILE] --json`; empty where the pose is out of reach.");
+
+  m.def(
       "sweep",
       [](const Robot& r, const pyb::object& pose_obj, int samples, const pyb::object& direction_obj,
-         const pyb::object& toward_obj, double priority, const std::string& ref) {
+         const pyb::object& toward_obj, double priority, const std::string& ref, const pyb::object& environment,
+         const std::string& urdf) {
         const Pose pose = as_pose(pose_obj);
         if (samples < 2 || samples > 1000000)
           throw InputError("samples: " + std::to_string(samples) + " is out of range (allowed: 2..1000000)");
@@ -125,12 +190,20 @@ void bind_redundancy(pyb::module_& m) {
           if ((opt.toward - forms.wrist).norm() < 1e-12)
             throw InputError("toward: the point is the wrist centre (allowed: any other point)");
         }
+        const std::optional<CollisionScene> scene = cell_of(r, environment, urdf);
         PsiSweep sw;
         std::array<ConfigurationFigures, 8> fig;
+        std::vector<double> clear;  // (8, S) with an environment
         {
           pyb::gil_scoped_release release;
           sw = psi_sweep(r, forms, samples);
           fig = sweep_figures(r, forms, sw, opt);
+          if (scene)
+            for (int gc = 0; gc < 8; ++gc)
+              for (const Joints& q : sw.gc[gc].q) {
+                const double d = clearance(*scene, q).distance_m;
+                clear.push_back(std::isfinite(d) ? d : 1e9);  // nothing checked: "far", as the CLI
+              }
         }
         const size_t n = sw.psi.size();
         auto psi = new_array({static_cast<pyb::ssize_t>(n)});
@@ -162,18 +235,29 @@ void bind_redundancy(pyb::module_& m) {
         for (int gc = 0; gc < 8; ++gc) smax.mutable_data()[gc] = fig[gc].sigma_max;
         out["sigma_max"] = smax;
         out["toward"] = to_array(opt.toward);
+        if (scene) {
+          pyb::array_t<bool> col({8, static_cast<int>(n)});
+          for (size_t k = 0; k < clear.size(); ++k) col.mutable_data()[k] = clear[k] <= scene->env.padding_m;
+          out["collides"] = col;
+          out["clearance_m"] = rows_array(clear, 8, n);
+        }
         return out;
       },
       pyb::arg("robot"), pyb::arg("pose"), pyb::arg("samples") = 360,
       pyb::arg("direction") = std::vector<double>{1, 0, 0}, pyb::arg("toward") = pyb::none(),
-      pyb::arg("priority") = 0.5, pyb::arg("psi_ref") = "shimizu",
-      "sweep(robot, pose, samples=360, direction=(1, 0, 0), toward=None, priority=0.5, psi_ref='shimizu') -> dict\n\n"
+      pyb::arg("priority") = 0.5, pyb::arg("psi_ref") = "shimizu", pyb::arg("environment") = pyb::none(),
+      pyb::arg("urdf") = "",
+      "sweep(robot, pose, samples=360, direction=(1, 0, 0), toward=None, priority=0.5, psi_ref='shimizu',\n"
+      "      environment=None, urdf='') -> dict\n\n"
       "A psi-sweep of the pose, psi_k = -pi + k 2 pi / samples (the CLI's `swivel sweep`):\n"
       "  psi (S,) rad; q (8, S, 7) rad; within_limits, branch_break, stiffness_singular (8, S) bool;\n"
       "  k_xx = K[0, 0] (seed 000 eq. (91)) and k_u = 1 / (u^T C_tt u) along `direction`, N/m (8, S);\n"
       "  yoshikawa sqrt(det J J^T); c_G (seed 001 eq. (4.4)), c_M (eq. (4.7)) toward P_M = `toward`\n"
       "  (default 0.1 m ahead of the wrist along the flange z axis), c_TOT (eq. (4.10)) with priority p;\n"
       "  sigma_max (8,) (eq. (4.7)); toward (3,) m. Rows are gc 0..7; figures are 0 outside the limits.\n"
+      "With environment (an environment file; urdf: its <collision> geometry, as free_arcs): also\n"
+      "  clearance_m (8, S), the smallest distance over the checked pairs in m (0 in contact, 1e9 when no\n"
+      "  pair is checked), and collides (8, S) bool, clearance within padding_m.\n"
       "ValueError with the CLI's reach message when the pose is out of reach.");
 }
 

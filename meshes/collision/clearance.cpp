@@ -356,8 +356,10 @@ bool pair_within(const CollisionScene& scene, const CheckedPair& pair, const Par
     const double d = cover_primitive_distance(A, pose_of(A, poses), B, gap, gap);
     if (!std::isnan(d)) return d <= gap;
   }
-  if (B.body >= 0 && meshes_only(A) && meshes_only(B)) return cover_meshes_within(A, pose_of(A, poses), B, pose_of(B, poses), gap);
+  // Gap 0: FCL's collision test, whose oriented boxes prune overlap tests
+  // tighter than the balls (~2× faster on the built-in model).
   if (!(gap > 0)) return pair_collides(scene, pair, poses);
+  if (B.body >= 0 && meshes_only(A) && meshes_only(B)) return cover_meshes_within(A, pose_of(A, poses), B, pose_of(B, poses), gap);
   // FCL's traversal with rel_err = 1 prunes much more and still bounds the
   // true distance from below (pair_distance): most pairs end here.
   if (pair_distance(scene, pair, poses, gap, 1.0) > gap) return false;

@@ -57,10 +57,12 @@ bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair);
 // first triangle within padding; other pairs by pair_collides (padding 0)
 // or pair_distance. The tests hold it to FCL's answer.
 bool pair_touches(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
-// The exact test "closer than gap" (≥ 0) of one pair, the same way: by the
-// cover where it can be, FCL's collision test for gap 0, else FCL's cheap
-// lower bound (rel_err = 1) first and the exact distance only when that
-// does not already prove the gap.
+// The exact test "closer than gap" (≥ 0) of one pair: a mesh part against
+// a cylinder or sphere by the cover as above; otherwise FCL's collision test
+// for gap 0; for gap > 0 two mesh parts of the arm by their sphere trees and
+// closed-form triangle tests (stopping at the first triangle pair within
+// gap), the rest by FCL's cheap lower bound (rel_err = 1) first and the
+// exact distance only when that does not already prove the gap.
 bool pair_within(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double gap);
 
 struct Clearance {

@@ -94,3 +94,40 @@ def test_sweep_matches_cli(robot, rng):
         np.testing.assert_array_equal(s["branch_break"][gc], g["branch_break"])
         for name in ("k_xx", "k_u", "yoshikawa", "c_G", "c_M", "c_TOT"):
             np.testing.assert_array_equal(s[name][gc], g[name], err_msg=name)
+
+
+WALL = ("floor_z_m: 0\nobstacles:\n"
+        "  - {name: wall, box: {size_m: [0.04, 1.2, 1.0]}, position_m: [0.62, 0, 0.55], rpy_deg: [0, 0, 10]}\n")
+
+
+def test_free_arcs_and_sweep_in_a_cell_match_cli(robot, tmp_path):
+    """free_arcs and sweep(environment=) are `swivel arcs/sweep --environment` (issue 15), near a wall."""
+    env = tmp_path / "wall.yaml"
+    env.write_text(WALL)
+    p, rpy = np.array([0.45, 0.1, 0.5]), np.array([3.1, 0.2, 0.0])
+    T = swivel.pose(p, rpy=rpy)
+    a = cli_json("arcs", "--position", csv3(p), "--rpy", csv3(rpy), "--environment", env)
+    fa = swivel.free_arcs(robot, T, str(env))
+    assert len(fa) == 8
+    blocked = 0
+    for g in a["arcs"]:
+        mine = fa[g["gc"]]
+        np.testing.assert_array_equal(mine["limits"].reshape(-1, 2), np.array(g["intervals"]).reshape(-1, 2))
+        np.testing.assert_array_equal(mine["free"].reshape(-1, 2), np.array(g["free"]).reshape(-1, 2))
+        assert [(c["from"], c["to"], list(c["pair"]), c["grazing"]) for c in mine["collisions"]] == \
+               [(c["from"], c["to"], c["pair"], c["grazing"]) for c in g["collisions"]]
+        blocked += len(mine["collisions"])
+    assert blocked >= 4  # the wall blocks arcs of at least 4 configurations
+    s = cli_json("sweep", "--position", csv3(p), "--rpy", csv3(rpy), "--samples", "24", "--environment", env)
+    sw = swivel.sweep(robot, T, samples=24, environment=str(env))
+    for g in s["gc"]:
+        np.testing.assert_array_equal(sw["clearance_m"][g["gc"]], g["clearance_m"])
+        np.testing.assert_array_equal(sw["collides"][g["gc"]], g["collides"])
+    assert sw["collides"].any() and not sw["collides"].all()
+    assert "clearance_m" not in swivel.sweep(robot, T, samples=24)
+    with pytest.raises(ValueError, match="urdf: only with environment"):
+        swivel.sweep(robot, T, urdf="x.urdf")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("obstacles:\n  - {name: a, sphere: {radius: 0.1}}\n")
+    with pytest.raises(ValueError, match=r"bad.yaml:2: obstacles\[0\].sphere.radius: unknown key"):
+        swivel.free_arcs(robot, T, str(bad))

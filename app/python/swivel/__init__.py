@@ -25,6 +25,7 @@ from ._swivel import (  # noqa: F401  (the compiled part, app/python/*.cpp)
     arcs,
     arcs_all,
     arcs_batch,
+    free_arcs,
     fk,
     fk_batch,
     gc_of,
@@ -45,7 +46,7 @@ from . import _swivel
 
 __all__ = [
     "Ellipsoid3", "Ellipsoid6", "Manipulability", "Robot", "Study", "StudyResults", "PlacementCells",
-    "arcs", "arcs_all", "arcs_batch", "fk", "fk_batch", "gc_of", "ik", "ik_all", "ik_batch", "jacobian",
+    "arcs", "arcs_all", "arcs_batch", "free_arcs", "fk", "fk_batch", "gc_of", "ik", "ik_all", "ik_batch", "jacobian",
     "load_robot", "load_study", "manipulability", "parse_study", "placement_cells", "pose", "psi_of",
     "run_study", "export_plan", "stiffness", "sweep", "best_cell",
 ]
