@@ -149,11 +149,9 @@ struct BoundedTriangle {
 };
 
 BoundedTriangle bounded(const Triangle3& t) {
-  BoundedTriangle b{t, {(t[0] + t[1] + t[2]) / 3.0, 0.0}, (t[1] - t[0]).cross(t[2] - t[0])};
-  b.ball.radius = std::max({(t[0] - b.ball.centre).norm(), (t[1] - b.ball.centre).norm(), (t[2] - b.ball.centre).norm()}) + 1e-12;
-  const double len = b.n.norm();
-  b.n = len > 0 ? Vec3(b.n / len) : Vec3::Zero();
-  return b;
+  const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
+  const double len = n.norm();
+  return {t, triangle_ball(t), len > 0 ? Vec3(n / len) : Vec3::Zero()};
 }
 
 // A lower bound of the distance of two triangles: their extents along a
@@ -209,8 +207,8 @@ bool cover_meshes_within(const ScenePart& A, const Pose& Ta, const ScenePart& B,
         if (!apart(triangle_ball(moved), a.sphere)) tb.push_back(bounded(moved));
       }
       for (int i = a.first_triangle; i < a.first_triangle + a.triangles; ++i) {
-        if (apart(triangle_ball(A.cover_triangles[i]), leaf_b)) continue;  // farther than gap from all of b's leaf
         const BoundedTriangle ta = bounded(A.cover_triangles[i]);
+        if (apart(ta.ball, leaf_b)) continue;  // farther than gap from all of b's leaf
         for (const BoundedTriangle& t : tb)
           if (triangles_within(ta, t, gap)) return true;
       }

@@ -51,19 +51,18 @@ double penetration_depth(const CollisionScene& scene, const CheckedPair& pair, c
 // True when pair_distance of this pair is exact whatever rel_err (a mesh
 // part against a cylinder or sphere obstacle: the closed-form branch and bound).
 bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair);
-// The exact test "closer than padding" of one pair, cheap where it can be:
-// a mesh part against a cylinder or sphere obstacle by the sphere cover and
-// closed-form triangle distances (triangle_distance.hpp), stopping at the
-// first triangle within padding; other pairs by pair_collides (padding 0)
-// or pair_distance. The tests hold it to FCL's answer.
-bool pair_touches(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
-// The exact test "closer than gap" (≥ 0) of one pair: a mesh part against
-// a cylinder or sphere by the cover as above; otherwise FCL's collision test
-// for gap 0; for gap > 0 two mesh parts of the arm by their sphere trees and
+// The exact test "closer than gap" (≥ 0) of one pair, cheap where it can
+// be: a mesh part against a cylinder or sphere obstacle by the sphere cover
+// and closed-form triangle distances (triangle_distance.hpp), stopping at
+// the first triangle within gap; otherwise FCL's collision test for gap 0;
+// for gap > 0 two mesh parts of the arm by their sphere trees and
 // closed-form triangle tests (stopping at the first triangle pair within
 // gap), the rest by FCL's cheap lower bound (rel_err = 1) first and the
-// exact distance only when that does not already prove the gap.
+// exact distance only when that does not already settle it. The tests hold
+// it to FCL's answer.
 bool pair_within(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses, double gap);
+// pair_within(gap = the environment's padding): "in collision".
+bool pair_touches(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
 
 struct Clearance {
   double distance_m = std::numeric_limits<double>::infinity();  // +inf when nothing is checked
