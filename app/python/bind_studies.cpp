@@ -4,6 +4,7 @@
 // CLI's CSV files have the same numbers in degrees.
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -115,6 +116,14 @@ pyb::dict plan_dict(const Study& st, const Plan& p) {
   d["limiting_joint"] = column<int>(n, [&](size_t k) { return p.steps[k].limiting_joint + 1; });
   d["speed_binds"] = column<bool>(n, [&](size_t k) { return p.steps[k].speed_binds; });
   d["at_arc_edge"] = column<bool>(n, [&](size_t k) { return p.steps[k].at_arc_edge; });
+  if (p.has_clearance) {
+    // In a cell: each step's smallest distance to it (m; NaN where no pair is checked) and the pair
+    // that sets it, plan.csv's clearance_m and closest_pair (analysis/studies/plan_clearance.hpp).
+    d["clearance_m"] = column<double>(n, [&](size_t k) { return std::isfinite(p.steps[k].clearance_m) ? p.steps[k].clearance_m : kNaN; });
+    pyb::list pairs;
+    for (const PlanStep& step : p.steps) pairs.append(step.closest_pair);
+    d["closest_pair"] = pairs;
+  }
   d["objective"] = p.found ? p.objective : kNaN;
   d["mean"] = p.found ? p.mean : kNaN;
   d["std"] = p.found ? p.stddev : kNaN;

@@ -73,6 +73,8 @@ def test_plan_equals_cli(study, results, cli_out):
         assert close(float(r["speed_ratio"]), plan["speed_ratio"][k])
         assert int(r["limiting_joint"] or 0) == plan["limiting_joint"][k]
         assert int(r["speed_binds"]) == plan["speed_binds"][k]
+        # The study has a cell: each step's clearance to it and the closest pair, as plan.csv.
+        assert close(float(r["clearance_m"]), plan["clearance_m"][k]) and r["closest_pair"] == plan["closest_pair"][k]
 
 
 def test_maps_and_placement_equal_cli(results, cli_out):
@@ -133,6 +135,7 @@ def test_study_pickles_and_pandas(study, results):
     t = results.to_pandas()
     assert {"maps", "profile", "plan", "constant_plan", "placement", "best_plan"} <= set(t)
     assert len(t["best_plan"]) == len(study.s) and len(t["plan"]) == len(results.plan["gc"])
+    assert t["best_plan"]["clearance_m"].min() > 0 and t["best_plan"]["closest_pair"].str.contains(" - ").all()
 
 
 def test_shipped_study_names_and_errors(tmp_path):

@@ -64,7 +64,7 @@ def _pandas():
 
 def plan_frame(plan: dict, s=None):
     """A plan dict (run_study's profile['plan']) as a pandas DataFrame, one row per path point
-    (the columns of the CLI's plan.csv, psi and q in rad)."""
+    (the columns of the CLI's plan.csv, psi and q in rad; in a cell also clearance_m and closest_pair)."""
     pd = _pandas()
     cols = {}
     if s is not None and len(s) == len(plan["gc"]):  # a plan not found has no steps
@@ -73,6 +73,7 @@ def plan_frame(plan: dict, s=None):
     for i in range(7):
         cols[f"q{i + 1}"] = plan["q"][:, i]
     cols.update({k: plan[k] for k in _PLAN_COLUMNS[2:]})
+    cols.update({k: plan[k] for k in ("clearance_m", "closest_pair") if k in plan})
     return pd.DataFrame(cols)
 
 
