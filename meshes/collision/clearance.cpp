@@ -52,23 +52,11 @@ double floor_distance(const ScenePart& part, const Pose& T, double floor_z) {
   return lowest - floor_z;
 }
 
-// A part whose cover leaves are all mesh triangles (no primitive leaves).
-bool meshes_only(const ScenePart& p) {
-  return !p.cover.empty() && std::none_of(p.cover.begin(), p.cover.end(), [](const CoverNode& n) { return n.children == 0 && n.primitive >= 0; });
-}
-
-// The ball around a triangle: its centroid, out to its farthest vertex.
-CoverSphere triangle_ball(const Triangle3& t) {
-  const Vec3 c = (t[0] + t[1] + t[2]) / 3.0;
-  return {c, std::max({(t[0] - c).norm(), (t[1] - c).norm(), (t[2] - c).norm()}) + 1e-12};
-}
-
 // A part covered by mesh leaves only, against one cylinder or sphere obstacle.
 bool by_cover(const ScenePart& A, const ScenePart& B) {
-  if (B.body >= 0 || B.floor || B.shapes.size() != 1 || A.cover.empty()) return false;
+  if (B.body >= 0 || B.floor || B.shapes.size() != 1 || !A.meshes_only) return false;
   const CollisionShape::Kind k = B.shapes[0].kind;
-  if (k != CollisionShape::Kind::Cylinder && k != CollisionShape::Kind::Sphere) return false;
-  return std::none_of(A.cover.begin(), A.cover.end(), [](const CoverNode& n) { return n.children == 0 && n.primitive >= 0; });
+  return k == CollisionShape::Kind::Cylinder || k == CollisionShape::Kind::Sphere;
 }
 
 // A robot part made of meshes against one cylinder or sphere obstacle: the
@@ -152,15 +140,6 @@ BoundedTriangle bounded(const Triangle3& t) {
   const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
   const double len = n.norm();
   return {t, triangle_ball(t), len > 0 ? Vec3(n / len) : Vec3::Zero()};
-}
-
-// A lower bound of the distance of two triangles: their extents along a
-// unit direction u are intervals, and the gap between the intervals is a
-// lower bound (any two points are at least that far apart along u).
-double gap_along(const Vec3& u, const Triangle3& a, const Triangle3& b) {
-  const double a0 = u.dot(a[0]), a1 = u.dot(a[1]), a2 = u.dot(a[2]);
-  const double b0 = u.dot(b[0]), b1 = u.dot(b[1]), b2 = u.dot(b[2]);
-  return std::max(std::min({b0, b1, b2}) - std::max({a0, a1, a2}), std::min({a0, a1, a2}) - std::max({b0, b1, b2}));
 }
 
 // Two triangles are within `gap` when one of the six edge–triangle
@@ -320,6 +299,18 @@ bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const P
   return false;
 }
 
+double triangle_solid_distance(const Triangle3& t, const CollisionShape& solid) {
+  if (solid.kind == CollisionShape::Kind::Sphere) return triangle_sphere_distance(t, Vec3::Zero(), solid.radius);
+  if (solid.kind == CollisionShape::Kind::Box) return triangle_box_distance(t, 0.5 * solid.size);
+  const CylinderDistance cd = triangle_cylinder_distance(t, solid.radius, solid.length);
+  if (cd.exact) return cd.distance;
+  fcl::detail::GJKSolver_indep<double> solver;  // the nearest point may be on a cap
+  solver.gjk_tolerance = 1e-9;
+  double d = 0;
+  const bool apart = solver.shapeTriangleDistance(fcl::Cylinderd(solid.radius, solid.length), fcl::Transform3d::Identity(), t[0], t[1], t[2], &d);
+  return apart ? d : 0.0;
+}
+
 double penetration_depth(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses) {
   const ScenePart &A = scene.parts[pair.a], &B = scene.parts[pair.b];
   if (!by_cover(A, B)) return 0;
@@ -338,6 +329,7 @@ double penetration_depth(const CollisionScene& scene, const CheckedPair& pair, c
     stack.pop_back();
     if (!(ball_primitive_distance(node.sphere.centre, node.sphere.radius, sh, rel) < 0)) continue;  // wholly outside
     for (int c = node.first_child; c < node.first_child + node.children; ++c) stack.push_back(c);
+    if (node.children > 0) continue;
     for (int t = node.first_triangle; t < node.first_triangle + node.triangles; ++t)
       for (const Vec3& v : A.cover_triangles[t]) deepest = std::max(deepest, depth(to_solid * (v - rel.p)));
   }
@@ -357,7 +349,7 @@ bool pair_within(const CollisionScene& scene, const CheckedPair& pair, const Par
   // Gap 0: FCL's collision test, whose oriented boxes prune overlap tests
   // tighter than the balls (~2× faster on the built-in model).
   if (!(gap > 0)) return pair_collides(scene, pair, poses);
-  if (B.body >= 0 && meshes_only(A) && meshes_only(B)) return cover_meshes_within(A, pose_of(A, poses), B, pose_of(B, poses), gap);
+  if (B.body >= 0 && A.meshes_only && B.meshes_only) return cover_meshes_within(A, pose_of(A, poses), B, pose_of(B, poses), gap);
   // FCL's traversal with rel_err = 1 prunes much more and still bounds the
   // true distance from below (pair_distance): most pairs end here.
   if (pair_distance(scene, pair, poses, gap, 1.0) > gap) return false;

@@ -48,6 +48,11 @@ bool pair_collides(const CollisionScene& scene, const CheckedPair& pair, const P
 // A rigid motion that moves every point less than that keeps the pair in
 // collision.
 double penetration_depth(const CollisionScene& scene, const CheckedPair& pair, const PartPoses& poses);
+// The distance from a triangle (in the shape's own frame) to a solid box,
+// cylinder or sphere; ≤ 0 when they intersect. In closed form for spheres,
+// boxes and cylinders whose nearest point is on the side
+// (triangle_distance.hpp), else FCL's GJK to 1e-9 m (a cylinder's cap).
+double triangle_solid_distance(const Triangle3& t, const CollisionShape& solid);
 // True when pair_distance of this pair is exact whatever rel_err (a mesh
 // part against a cylinder or sphere obstacle: the closed-form branch and bound).
 bool distance_is_exact(const CollisionScene& scene, const CheckedPair& pair);

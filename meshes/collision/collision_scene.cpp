@@ -1,5 +1,7 @@
 #include "meshes/collision/collision_scene.hpp"
 
+#include <algorithm>
+
 #include "analysis/kinematics/kinematics.hpp"
 #include "meshes/collision/clearance.hpp"
 
@@ -54,7 +56,11 @@ CollisionScene make_scene(const Robot& robot, CollisionModel model, Environment 
     s.parts.push_back(std::move(p));
   }
 
-  for (ScenePart& p : s.parts) p.cover = sphere_tree(p.shapes, cover_cell_m, &p.cover_triangles);
+  for (ScenePart& p : s.parts) {
+    p.cover = sphere_tree(p.shapes, cover_cell_m, &p.cover_triangles);
+    p.meshes_only = !p.cover.empty() &&
+                    std::none_of(p.cover.begin(), p.cover.end(), [](const CoverNode& n) { return n.children == 0 && n.primitive >= 0; });
+  }
   // Lever arms (in each body's frame, from the zero pose: joint c's axis and
   // origin are fixed in body c's frame).
   {

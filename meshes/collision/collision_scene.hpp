@@ -30,6 +30,7 @@ struct ScenePart {
   // Bounding spheres covering the shapes as a tree (sphere_cover.hpp), same frame.
   std::vector<CoverNode> cover;
   std::vector<Triangle3> cover_triangles;  // the mesh triangles of the cover's leaves
+  bool meshes_only = false;                 // every leaf of the cover holds mesh triangles (no primitive)
   // Robot parts, per node of the cover: the largest distance of its
   // points from the axis of the part's own joint (joint c of chain body c,
   // the tool's c = 7), from the shoulder S (bodies 0..3, where S is fixed)

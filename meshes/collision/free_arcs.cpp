@@ -23,6 +23,7 @@
 #include <limits>
 
 #include "meshes/collision/motion_bound.hpp"
+#include "meshes/collision/triangle_distance.hpp"
 
 namespace swivel {
 namespace {
@@ -79,6 +80,8 @@ struct Marcher {
       slack.push_back(closed_both ? o.exact_slack_m : o.distance_slack_m);
     }
     world_centres.resize(s.parts.size());
+    for (size_t i = 0; i < s.pairs.size(); ++i) mesh_pair.push_back(eligible(static_cast<int>(i)) ? 1 : 0);
+    last_radius.assign(s.pairs.size(), 0.0);
     for (size_t i = 0; i < s.pairs.size(); ++i)
       cert[i].static_pair = (moving_body[s.pairs[i].a] < 0 && moving_body[s.pairs[i].b] < 0) ||
                             (s.parts[s.pairs[i].a].body == 1 && s.parts[s.pairs[i].b].floor);  // body 1 turns about the vertical J1 axis
@@ -271,6 +274,168 @@ struct Marcher {
     for (const auto& h : heap) entries.push_back(h.second);
   }
 
+  // ---- The certificate of a pair of triangle meshes (docs/collision.md,
+  // "Branch and bound of the certificate") ---------------------------------
+  // For a mesh part a against a mesh part b (or a box, cylinder or sphere
+  // obstacle), on the window |ψ − ψ₀| ≤ H: every pair of triangles (t, u)
+  // holds r·V ≤ d(t, u) − margin for r ≤ (d(t, u) − margin)/V, where V is
+  // the speed bound (speed(), at h = H) of the smallest pair of cover nodes
+  // holding them — or of any pair above, whichever is smaller. A node pair
+  // whose balls are D apart bounds every triangle pair below it by
+  // (D − margin)/V, so the search over both trees skips a node pair whose
+  // bound is at least best/(1 + kRelative) (best the smallest ratio found
+  // so far) and the answer is the least of best and the bounds skipped:
+  // a certified radius within a factor 1 + kRelative of the largest one
+  // these bounds give, never above H. Triangle distances are in closed form
+  // (triangle_triangle_distance, triangle_solid_distance: GJK for boxes and
+  // cylinder caps). False when some triangle pair is within margin.
+  static constexpr double kRelative = 1.0;
+  std::vector<int> mesh_pair;  // per pair: 1 when certified by triangles(), 0 otherwise
+
+  bool eligible(int i) const {
+    const ScenePart &pa = scene.parts[scene.pairs[i].a], &pb = scene.parts[scene.pairs[i].b];
+    if (pa.body < 0 || !pa.meshes_only) return false;
+    if (pb.floor) return true;
+    if (pb.body >= 0) return pb.meshes_only;
+    if (pb.shapes.size() != 1) return false;
+    return pb.shapes[0].kind == CollisionShape::Kind::Mesh ? pb.meshes_only : true;
+  }
+
+  struct Search {
+    int na, nb;  // nb = −1: b's solid
+    double v;    // the speed bound in force (the least of those above)
+    double key;  // the bound of every triangle pair below
+  };
+  std::vector<Search> search_stack;
+  std::vector<Triangle3> moved;
+
+  bool triangles(int i, const PartPoses& poses, double psi, double H, double& r) {
+    const CheckedPair& p = scene.pairs[i];
+    const ScenePart &pa = scene.parts[p.a], &pb = scene.parts[p.b];
+    const double margin = scene.env.padding_m + slack[i];
+    const Fac f = factors(i, psi, H);
+    const Pose Ta = poses.body[pa.body];
+    const bool solid = pb.floor || pb.cover.empty() || (pb.body < 0 && pb.shapes[0].kind != CollisionShape::Kind::Mesh);
+    // The floor: heights in the world, z = row 2 of Ta applied to a's points.
+    const Eigen::RowVector3d up = Ta.R.row(2);
+    const double above = Ta.p.z() - (pb.floor ? *scene.env.floor_z_m : 0.0);
+    // Everything in a's frame: b's nodes by `rel`, the solid by `at`.
+    const Pose rel = compose(inverse(Ta), pb.body >= 0 ? poses.body[pb.body] : Pose{});
+    const Pose at = solid && !pb.floor ? compose(inverse(Ta), pb.shapes[0].offset) : Pose{};
+    const MotionBound::Levers& La = mb.sphere[pa.body];
+    const MotionBound::Levers* Lb = pb.body >= 0 ? &mb.sphere[pb.body] : nullptr;
+    const int cha = pa.body == kToolBody ? 7 : pa.body, chb = pb.body == kToolBody ? 7 : pb.body;
+    auto node_speed = [&](int na, int nb) {
+      Entry e{0, 0, La.world[na], 0, 0, 0, 0};
+      if (Lb && nb >= 0) {
+        e.wb = Lb->world[nb];
+        const MotionBound::Levers& L = chb >= cha ? *Lb : La;
+        const int k = chb >= cha ? nb : na;
+        e.ax = L.axis[k], e.s = L.s[k], e.w = L.w[k];
+      }
+      return speed(e, f);
+    };
+    auto ratio = [](double d, double v) { return d > 0 ? (v > 0 ? d / v : kInf) : (d == 0 && v == 0 ? kInf : -kInf); };
+    double best = H, skipped = kInf;
+    auto skip = [&](double k) {
+      if (k >= best / (1 + kRelative)) {
+        skipped = std::min(skipped, k);
+        return true;
+      }
+      return false;
+    };
+    auto bound = [&](int na, int nb, double v) {
+      const CoverSphere& sa = pa.cover[na].sphere;
+      double D;
+      if (nb < 0 && pb.floor) D = up.dot(sa.centre) + above - sa.radius;
+      else if (nb < 0) D = ball_primitive_distance(sa.centre, sa.radius, pb.shapes[0], at);
+      else D = (sa.centre - (rel.R * pb.cover[nb].sphere.centre + rel.p)).norm() - sa.radius - pb.cover[nb].sphere.radius;
+      return ratio(D - margin, v);
+    };
+    search_stack.clear();
+    {
+      const int nb = solid ? -1 : 0;
+      const double v = node_speed(0, nb), k = bound(0, nb, v);
+      if (!skip(k)) search_stack.push_back({0, nb, v, k});
+    }
+    const Eigen::Matrix3d to_solid = at.R.transpose();
+    while (!search_stack.empty()) {
+      const Search s = search_stack.back();
+      search_stack.pop_back();
+      if (skip(s.key)) continue;  // best may have dropped since it was pushed
+      const CoverNode& A = pa.cover[s.na];
+      const int kb = s.nb < 0 ? 0 : pb.cover[s.nb].children;
+      if (A.children == 0 && kb == 0) {
+        // Triangle pairs: the balls' bound first, then the distance.
+        moved.clear();
+        if (s.nb >= 0) {
+          const CoverNode& B = pb.cover[s.nb];
+          for (int t = B.first_triangle; t < B.first_triangle + B.triangles; ++t) {
+            const Triangle3& x = pb.cover_triangles[t];
+            moved.push_back({rel.R * x[0] + rel.p, rel.R * x[1] + rel.p, rel.R * x[2] + rel.p});
+          }
+        }
+        for (int t = A.first_triangle; t < A.first_triangle + A.triangles; ++t) {
+          const Triangle3& ta = pa.cover_triangles[t];
+          double d;
+          if (s.nb < 0 && pb.floor) {  // a triangle's lowest point is a vertex
+            d = std::min({up.dot(ta[0]), up.dot(ta[1]), up.dot(ta[2])}) + above;
+            if (!(d > margin)) return false;
+            best = std::min(best, ratio(d - margin, s.v));
+            continue;
+          }
+          if (s.nb < 0) {
+            const CoverSphere ball = triangle_ball(ta);
+            if (skip(ratio(ball_primitive_distance(ball.centre, ball.radius, pb.shapes[0], at) - margin, s.v))) continue;
+            d = triangle_solid_distance({to_solid * (ta[0] - at.p), to_solid * (ta[1] - at.p), to_solid * (ta[2] - at.p)}, pb.shapes[0]);
+            if (!(d > margin)) return false;
+            best = std::min(best, ratio(d - margin, s.v));
+            continue;
+          }
+          const CoverSphere ba = triangle_ball(ta);
+          const Vec3 n = (ta[1] - ta[0]).cross(ta[2] - ta[0]).normalized();
+          for (const Triangle3& tb : moved) {
+            const CoverSphere bb = triangle_ball(tb);
+            if (skip(ratio((ba.centre - bb.centre).norm() - ba.radius - bb.radius - margin, s.v))) continue;
+            if (n.allFinite() && skip(ratio(gap_along(n, ta, tb) - margin, s.v))) continue;  // the gap along a's normal bounds it too
+            d = triangle_triangle_distance(ta, tb);
+            if (!(d > margin)) return false;
+            best = std::min(best, ratio(d - margin, s.v));
+          }
+        }
+        continue;
+      }
+      // Split the larger ball; children nearest (smallest bound) popped first.
+      const bool split_a = kb == 0 || (A.children > 0 && A.sphere.radius >= pb.cover[s.nb].sphere.radius);
+      const CoverNode& n = split_a ? A : pb.cover[s.nb];
+      const size_t mark = search_stack.size();
+      for (int c = n.first_child; c < n.first_child + n.children; ++c) {
+        const int na = split_a ? c : s.na, nb = split_a ? s.nb : c;
+        const double v = std::min(s.v, node_speed(na, nb)), k = bound(na, nb, v);
+        if (!skip(k)) search_stack.push_back({na, nb, v, k});
+      }
+      std::sort(search_stack.begin() + mark, search_stack.end(), [](const Search& x, const Search& y) { return x.key > y.key; });
+    }
+    r = std::max(0.0, std::min(best, skipped));
+    return true;
+  }
+
+  // The window of the certificate: a few times the pair's last radius
+  // (the speed bounds grow with it), narrowed when the answer is much
+  // smaller than the window it was computed on.
+  std::vector<double> last_radius;
+  bool query_triangles(int i, double psi, const PartPoses& poses, double& r) {
+    double H = last_radius[i] > 0 ? std::min(kWholeCircle, 3 * last_radius[i]) : 0.5;
+    for (int tries = 0;; ++tries) {
+      if (!triangles(i, poses, psi, H, r)) return false;
+      if (tries == 2 || !(r < H / 8)) break;
+      H = r > 0 ? 2 * r : H / 16;
+    }
+    ++bound_queries;
+    last_radius[i] = r;
+    return true;
+  }
+
   // Certifies pair i at ψ: false when it is within padding (a collision),
   // else r, the certified radius. Cheap first: the covers' lower bounds
   // alone, accepted when their radius is at least `cheap_ratio` of what any
@@ -278,6 +443,7 @@ struct Marcher {
   // a lower bound of every sphere pair's too.
   bool query(int i, double psi, const PartPoses& poses, double& r) {
     const double margin = scene.env.padding_m + slack[i];
+    if (mesh_pair[i]) return query_triangles(i, psi, poses, r);
     const CheckedPair& p = scene.pairs[i];
     const bool floor = scene.parts[p.b].floor;
     double d = -kInf;

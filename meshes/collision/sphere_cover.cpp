@@ -1,6 +1,7 @@
 #include "meshes/collision/sphere_cover.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -71,6 +72,59 @@ CoverSphere enclosing(const std::vector<CoverSphere>& v, size_t b, size_t e) {
   return c;
 }
 
+// The ball around triangles [b, e): centred on their vertices' box, out to
+// the farthest vertex (so it holds them all).
+CoverSphere triangles_ball(const std::vector<Triangle3>& t, int b, int e) {
+  Eigen::AlignedBox3d box;
+  for (int i = b; i < e; ++i)
+    for (const Vec3& v : t[i]) box.extend(v);
+  CoverSphere c;
+  c.centre = box.center();
+  for (int i = b; i < e; ++i)
+    for (const Vec3& v : t[i]) c.radius = std::max(c.radius, (v - c.centre).norm());
+  c.radius += 1e-9;
+  return c;
+}
+
+// Below each mesh leaf, a binary tree of its triangles: a node of more than
+// kLeafTriangles is split at the median centroid along the longest side of
+// their box, each half under a ball of its own vertices. A grid cell of a
+// fine mesh holds hundreds of triangles; the branch and bound of two such
+// leaves then visits the few triangle pairs near each other instead of
+// all of them. Every node's ball holds all triangles below it (not
+// necessarily its children's balls), which is what the bounds use.
+constexpr int kLeafTriangles = 4;
+
+void split_leaves(std::vector<CoverNode>& nodes, std::vector<Triangle3>& tris) {
+  std::vector<int> todo;
+  for (int i = 0; i < static_cast<int>(nodes.size()); ++i)
+    if (nodes[i].children == 0 && nodes[i].triangles > kLeafTriangles) todo.push_back(i);
+  while (!todo.empty()) {
+    const int n = todo.back();
+    todo.pop_back();
+    const int b = nodes[n].first_triangle, e = b + nodes[n].triangles;
+    Eigen::AlignedBox3d box;
+    for (int i = b; i < e; ++i) box.extend((tris[i][0] + tris[i][1] + tris[i][2]) / 3.0);
+    int axis;
+    box.sizes().maxCoeff(&axis);
+    const int m = b + (e - b) / 2;
+    std::nth_element(tris.begin() + b, tris.begin() + m, tris.begin() + e, [axis](const Triangle3& x, const Triangle3& y) {
+      return x[0][axis] + x[1][axis] + x[2][axis] < y[0][axis] + y[1][axis] + y[2][axis];
+    });
+    const int first = static_cast<int>(nodes.size());
+    for (const auto& [lo, hi] : {std::pair{b, m}, std::pair{m, e}}) {
+      CoverNode c;
+      c.sphere = triangles_ball(tris, lo, hi);
+      c.first_triangle = lo;
+      c.triangles = hi - lo;
+      nodes.push_back(c);
+      if (hi - lo > kLeafTriangles) todo.push_back(static_cast<int>(nodes.size()) - 1);
+    }
+    nodes[n].first_child = first;
+    nodes[n].children = 2;
+  }
+}
+
 }  // namespace
 
 std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, double leaf_cell_m, std::vector<Triangle3>* triangles) {
@@ -119,6 +173,7 @@ std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, do
   // A root or a group of one sphere is that sphere: keep the tighter one.
   for (CoverNode& n : nodes)
     if (n.children == 1) n.sphere = nodes[n.first_child].sphere;
+  if (triangles) split_leaves(nodes, *triangles);
   return nodes;
 }
 

@@ -2,8 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace swivel {
+
+CoverSphere triangle_ball(const Triangle3& t) {
+  const Vec3 c = (t[0] + t[1] + t[2]) / 3.0;
+  return {c, std::max({(t[0] - c).norm(), (t[1] - c).norm(), (t[2] - c).norm()}) + 1e-12};
+}
 
 Vec3 closest_on_triangle(const Vec3& p, const Triangle3& t) {
   const Vec3 &a = t[0], &b = t[1], &c = t[2];
@@ -96,6 +102,62 @@ SegmentTriangle segment_triangle(const Vec3& p0, const Vec3& p1, const Triangle3
   }
   best.distance = std::sqrt(best.distance);
   return best;
+}
+
+double gap_along(const Vec3& u, const Triangle3& a, const Triangle3& b) {
+  const double a0 = u.dot(a[0]), a1 = u.dot(a[1]), a2 = u.dot(a[2]);
+  const double b0 = u.dot(b[0]), b1 = u.dot(b[1]), b2 = u.dot(b[2]);
+  return std::max(std::min({b0, b1, b2}) - std::max({a0, a1, a2}), std::min({a0, a1, a2}) - std::max({b0, b1, b2}));
+}
+
+double triangle_triangle_distance(const Triangle3& a, const Triangle3& b) {
+  double d = std::numeric_limits<double>::infinity();
+  for (int e = 0; e < 3 && d > 0; ++e)
+    d = std::min({d, segment_triangle(a[e], a[(e + 1) % 3], b).distance, segment_triangle(b[e], b[(e + 1) % 3], a).distance});
+  return d;
+}
+
+namespace {
+
+// The triangle and the box [−half, half] overlap along axis a.
+bool overlap_along(const Vec3& a, const Triangle3& t, const Vec3& half) {
+  const double p0 = a.dot(t[0]), p1 = a.dot(t[1]), p2 = a.dot(t[2]);
+  const double r = half.x() * std::abs(a.x()) + half.y() * std::abs(a.y()) + half.z() * std::abs(a.z());
+  return !(std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r);
+}
+
+bool triangle_meets_box(const Triangle3& t, const Vec3& half) {
+  const Vec3 e[3] = {t[1] - t[0], t[2] - t[1], t[0] - t[2]};
+  for (int k = 0; k < 3; ++k)
+    if (!overlap_along(Vec3::Unit(k), t, half)) return false;
+  if (!overlap_along(e[0].cross(e[1]), t, half)) return false;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      if (!overlap_along(Vec3::Unit(k).cross(e[j]), t, half)) return false;
+  return true;
+}
+
+}  // namespace
+
+double triangle_box_distance(const Triangle3& t, const Vec3& half) {
+  if (triangle_meets_box(t, half)) return 0.0;
+  double d2 = std::numeric_limits<double>::infinity();
+  for (const Vec3& v : t) d2 = std::min(d2, (v.cwiseAbs() - half).cwiseMax(0.0).squaredNorm());
+  Vec3 corner[8];
+  for (int c = 0; c < 8; ++c) {
+    corner[c] = Vec3(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(), c & 4 ? half.z() : -half.z());
+    d2 = std::min(d2, (closest_on_triangle(corner[c], t) - corner[c]).squaredNorm());
+  }
+  for (int c = 0; c < 8; ++c)
+    for (int k = 0; k < 3; ++k) {
+      const int o = c ^ (1 << k);  // the corner across edge k
+      if (o < c) continue;
+      for (int j = 0; j < 3; ++j) {
+        double s;
+        d2 = std::min(d2, segment_segment(corner[c], corner[o], t[j], t[(j + 1) % 3], s));
+      }
+    }
+  return std::sqrt(d2);
 }
 
 CylinderDistance triangle_cylinder_distance(const Triangle3& t, double radius, double length) {

@@ -19,6 +19,9 @@
 
 namespace swivel {
 
+// The ball around a triangle: its centroid, out to its farthest vertex.
+CoverSphere triangle_ball(const Triangle3& t);
+
 // The point of the triangle nearest to p (Ericson, Real-Time Collision
 // Detection, §5.1.5: by the Voronoi regions of its vertices and edges).
 Vec3 closest_on_triangle(const Vec3& p, const Triangle3& t);
@@ -33,6 +36,27 @@ struct SegmentTriangle {
 // of those exists too), so the distance is the least of the two ends'
 // point–triangle distances and the three segment–edge distances.
 SegmentTriangle segment_triangle(const Vec3& p0, const Vec3& p1, const Triangle3& t);
+
+// A lower bound of the distance of two triangles: their extents along a
+// unit direction u are intervals, and the gap between the intervals is a
+// lower bound (any two points are at least that far apart along u).
+double gap_along(const Vec3& u, const Triangle3& a, const Triangle3& b);
+
+// The distance of two triangles (0 when they cross): a nearest pair has a
+// point on an edge of one of them (two interior nearest points need
+// parallel planes, and then an edge point is nearest too), and crossing
+// triangles have an edge crossing the other, so it is the least of the six
+// edge–triangle distances.
+double triangle_triangle_distance(const Triangle3& a, const Triangle3& b);
+
+// The distance from the triangle (in the box's frame: centred, axis-aligned,
+// half extents `half`) to the solid box; 0 when they intersect. Two convex
+// polytopes that do not meet have a nearest pair made of a vertex of one
+// and a point of the other, or of two edges: the least of the 3 vertex–box
+// (clamping), 8 corner–triangle and 36 edge–edge distances. Whether they
+// meet is the separating-axis test (the 3 box normals, the triangle's
+// normal, the 9 edge cross products; Akenine-Möller 2001).
+double triangle_box_distance(const Triangle3& t, const Vec3& half);
 
 // The distance from the triangle (in the cylinder's frame) to the solid
 // cylinder; ≤ 0 when they intersect. `exact` is false when the capsule's

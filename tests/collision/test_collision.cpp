@@ -236,12 +236,17 @@ TEST(SphereCover, ContainsTheGeometry) {
   int leaves_checked = 0;
   for (int k = 0; k < 9; ++k) {
     const ScenePart& p = s.parts[k];
-    // Every node's sphere contains the leaf spheres below it.
+    // Every node's sphere contains the geometry below it: the triangles of
+    // the mesh leaves, the spheres of the primitive leaves.
     std::function<void(size_t, int)> below = [&](size_t n, int c) {
       const CoverNode& child = p.cover[c];
-      if (child.children == 0) {
-        EXPECT_LE((child.sphere.centre - p.cover[n].sphere.centre).norm() + child.sphere.radius, p.cover[n].sphere.radius + 1e-12) << k;
+      const CoverSphere& ball = p.cover[n].sphere;
+      if (child.children == 0 && child.triangles == 0) {
+        EXPECT_LE((child.sphere.centre - ball.centre).norm() + child.sphere.radius, ball.radius + 1e-12) << k;
       }
+      if (child.children == 0)
+        for (int t = child.first_triangle; t < child.first_triangle + child.triangles; ++t)
+          for (const Vec3& v : p.cover_triangles[t]) EXPECT_LE((v - ball.centre).norm(), ball.radius + 1e-12) << k;
       for (int g = child.first_child; g < child.first_child + child.children; ++g) below(n, g);
     };
     for (size_t n = 0; n < p.cover.size(); ++n)

@@ -5,10 +5,13 @@
 
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/detail/gjk_solver_indep.h>
+#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
 
 #include <random>
 
+#include "meshes/collision/clearance.hpp"
 #include "meshes/collision/triangle_distance.hpp"
 
 namespace swivel {
@@ -116,6 +119,67 @@ TEST(TriangleDistance, CylinderAndSphereAreFclsDistance) {
   EXPECT_GT(exact, 1000);
   EXPECT_GT(bound, 100);
   EXPECT_GT(hits, 50);
+}
+
+// Triangle–triangle against FCL's exact triangle distance (Eric Larsen's
+// PQP routine, an independent route) and dense sampling of both; the gaps
+// along a direction are lower bounds of it.
+TEST(TriangleDistance, TriangleTriangleIsFclsAndDenseSampling) {
+  std::mt19937_64 rng(14);
+  int crossing = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Triangle3 a = random_triangle(rng, 0.1, 0.1), b = random_triangle(rng, 0.1, 0.1);
+    const double d = triangle_triangle_distance(a, b);
+    fcl::Vector3d P, Q;
+    const double ref = fcl::detail::TriangleDistance<double>::triDistance(a[0], a[1], a[2], b[0], b[1], b[2], P, Q);
+    EXPECT_NEAR(d, ref, 1e-12) << k;
+    crossing += d == 0;
+    if (k < 100) {
+      const auto pa = grid(a, 30), pb = grid(b, 30);
+      double sampled = 1e9;
+      for (const Vec3& x : pa)
+        for (const Vec3& y : pb) sampled = std::min(sampled, (x - y).norm());
+      EXPECT_LE(d, sampled + 1e-12) << k;
+      EXPECT_GE(d, sampled - (longest_edge(a) + longest_edge(b)) / 30) << k;
+    }
+    const Vec3 u = random_point(rng, 1).normalized();
+    EXPECT_LE(gap_along(u, a, b), d + 1e-12) << k;
+    const CoverSphere ball = triangle_ball(a);
+    for (const Vec3& v : a) EXPECT_LE((v - ball.centre).norm(), ball.radius) << k;
+  }
+  EXPECT_GT(crossing, 100);
+}
+
+// A triangle against a solid cylinder (closed form on the side, GJK at the
+// caps) and a solid box (closed form): against FCL's GJK for the cylinder,
+// and for the box against dense sampling of the triangle (the distance
+// from a point to a box is exact; FCL's GJK was seen 8 mm off here). The
+// sphere is triangle_sphere_distance, tested above.
+TEST(TriangleDistance, TriangleSolidIsFclsAndDenseSampling) {
+  std::mt19937_64 rng(15);
+  fcl::detail::GJKSolver_indep<double> solver;
+  solver.gjk_tolerance = 1e-9;
+  CollisionShape box, cyl;
+  box.kind = CollisionShape::Kind::Box, box.size = Vec3(0.2, 0.1, 0.3);
+  cyl.kind = CollisionShape::Kind::Cylinder, cyl.radius = 0.06, cyl.length = 0.5;
+  const fcl::Cylinderd fcyl(cyl.radius, cyl.length);
+  const fcl::Transform3d at = fcl::Transform3d::Identity();
+  int box_hits = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Triangle3 t = random_triangle(rng, 0.3, 0.08);
+    double ref = 0;
+    const bool apart = solver.shapeTriangleDistance(fcyl, at, t[0], t[1], t[2], &ref);
+    const double dc = triangle_solid_distance(t, cyl);
+    EXPECT_EQ(dc > 0, apart) << k;
+    if (apart) EXPECT_NEAR(dc, ref, 1e-7) << k;
+    const double db = triangle_solid_distance(t, box);
+    double sampled = 1e9;
+    for (const Vec3& x : grid(t, 40)) sampled = std::min(sampled, (x.cwiseAbs() - 0.5 * box.size).cwiseMax(0.0).norm());
+    EXPECT_LE(db, sampled + 1e-7) << k;
+    EXPECT_GE(db, sampled - longest_edge(t) / 40 - 1e-7) << k;
+    box_hits += db <= 0;
+  }
+  EXPECT_GT(box_hits, 50);
 }
 
 }  // namespace
