@@ -11,6 +11,7 @@ add_library(swivel_collision
   clearance.cpp
   motion_bound.cpp
   sphere_cover.cpp
+  turning.cpp
   triangle_distance.cpp
   free_arcs.cpp
   study_environment.cpp

@@ -24,6 +24,7 @@
 
 #include "meshes/collision/motion_bound.hpp"
 #include "meshes/collision/triangle_distance.hpp"
+#include "meshes/collision/turning.hpp"
 
 namespace swivel {
 namespace {
@@ -275,20 +276,22 @@ struct Marcher {
   }
 
   // ---- The certificate of a pair of triangle meshes (docs/collision.md,
-  // "Branch and bound of the certificate") ---------------------------------
-  // For a mesh part a against a mesh part b (or a box, cylinder or sphere
-  // obstacle), on the window |ψ − ψ₀| ≤ H: every pair of triangles (t, u)
-  // holds r·V ≤ d(t, u) − margin for r ≤ (d(t, u) − margin)/V, where V is
-  // the speed bound (speed(), at h = H) of the smallest pair of cover nodes
+  // "Branch and bound over the triangles") ---------------------------------
+  // For a mesh part a against a mesh part b, the floor, or a box, cylinder
+  // or sphere obstacle, on the window |ψ − ψ₀| ≤ H: a pair of triangles
+  // (t, u) at distance d stays apart for |ψ − ψ₀| ≤ (d − margin)/V, V the
+  // speed bound (speed(), at h = H) of the smallest pair of cover nodes
   // holding them — or of any pair above, whichever is smaller. A node pair
   // whose balls are D apart bounds every triangle pair below it by
-  // (D − margin)/V, so the search over both trees skips a node pair whose
-  // bound is at least best/(1 + kRelative) (best the smallest ratio found
-  // so far) and the answer is the least of best and the bounds skipped:
-  // a certified radius within a factor 1 + kRelative of the largest one
-  // these bounds give, never above H. Triangle distances are in closed form
-  // (triangle_triangle_distance, triangle_solid_distance: GJK for boxes and
-  // cylinder caps). False when some triangle pair is within margin.
+  // (D − margin)/V. Link 3 or 4 against a part that does not move with ψ
+  // also has the closed-form windows of turning.hpp (balls; triangles above
+  // the plane of their nearest pair), and takes the wider. The search over
+  // both trees skips a node pair whose bound is at least best/(1 +
+  // kRelative) (best the smallest window found so far) and answers the least
+  // of best and the bounds skipped: a certified radius within a factor 1 +
+  // kRelative of the largest these bounds give, never above H. Triangle
+  // distances are in closed form (triangle_distance.hpp; GJK for cylinder
+  // caps). False when some triangle pair is within margin.
   static constexpr double kRelative = 1.0;
   std::vector<int> mesh_pair;  // per pair: 1 when certified by triangles(), 0 otherwise
 
@@ -336,7 +339,25 @@ struct Marcher {
       return speed(e, f);
     };
     auto ratio = [](double d, double v) { return d > 0 ? (v > 0 ? d / v : kInf) : (d == 0 && v == 0 ? kInf : -kInf); };
-    double best = H, skipped = kInf;
+    // Link 3 or 4 against a part that does not move with ψ: the closed-form
+    // windows of Turning as well (world coordinates), the larger one taken.
+    auto still = [](int body) { return body < 0 || body == 0 || body == 7 || body == kToolBody; };
+    const bool turn_a = (pa.body == 3 || pa.body == 4) && still(pb.body), turn_b = (pb.body == 3 || pb.body == 4) && still(pa.body);
+    const Turning turning{forms.shoulder, forms.u_sw};
+    const Pose Tb = pb.body >= 0 ? poses.body[pb.body] : Pose{};
+    auto world_a = [&](const Vec3& x) { return Vec3(Ta.R * x + Ta.p); };
+    auto combine = [&](double by_speed, double by_turning) { return std::max(std::min(by_speed, H), by_turning); };
+    // The window of a (turning) ball or triangle against the floor or solid.
+    auto solid_window = [&](const Vec3& centre, const auto& points, double radius) {
+      if (pb.floor) return turning.above(points, radius, Vec3::UnitZ(), *scene.env.floor_z_m, margin);
+      const Pose& P = pb.shapes[0].offset;
+      const Vec3 k = nearest_on_solid(pb.shapes[0], P, centre), d = centre - k;
+      if (!(d.norm() > 0)) return 0.0;
+      const Vec3 n = d.normalized();
+      return turning.above(points, radius, n, solid_support(pb.shapes[0], P, n), margin);
+    };
+    // The speed windows hold up to H only; the turning ones hold at any width.
+    double best = turn_a || turn_b ? std::min(kWholeCircle, 4 * H) : H, skipped = kInf;
     auto skip = [&](double k) {
       if (k >= best / (1 + kRelative)) {
         skipped = std::min(skipped, k);
@@ -350,8 +371,38 @@ struct Marcher {
       if (nb < 0 && pb.floor) D = up.dot(sa.centre) + above - sa.radius;
       else if (nb < 0) D = ball_primitive_distance(sa.centre, sa.radius, pb.shapes[0], at);
       else D = (sa.centre - (rel.R * pb.cover[nb].sphere.centre + rel.p)).norm() - sa.radius - pb.cover[nb].sphere.radius;
-      return ratio(D - margin, v);
+      if (!turn_a && !turn_b) return ratio(D - margin, v);
+      const double by_speed = std::min(ratio(D - margin, v), H);
+      if (by_speed >= best / (1 + kRelative)) return by_speed;  // skipped without the turning window
+      const Vec3 ca = world_a(sa.centre);
+      double w;
+      if (nb < 0) {
+        w = solid_window(ca, std::array<Vec3, 1>{ca}, sa.radius);
+      } else {
+        const CoverSphere& sb = pb.cover[nb].sphere;
+        const Vec3 cb = Tb.R * sb.centre + Tb.p;
+        w = turn_a ? turning.balls(ca, sa.radius, cb, sb.radius, margin) : turning.balls(cb, sb.radius, ca, sa.radius, margin);
+      }
+      return std::max(by_speed, w);
     };
+    // A turning triangle against a fixed one: the plane normal to their
+    // nearest pair's line through the fixed one's farthest vertex.
+    auto triangles_window = [&](const Triangle3& moving, const Triangle3& fixed) {
+      Vec3 pm, pf;
+      triangle_triangle_nearest(moving, fixed, pm, pf);
+      const Vec3 d = pm - pf;
+      if (!(d.norm() > 0)) return 0.0;
+      const Vec3 n = d.normalized();
+      return turning.above(moving, 0.0, n, std::max({n.dot(fixed[0]), n.dot(fixed[1]), n.dot(fixed[2])}), margin);
+    };
+    // A turning triangle against the solid: the plane along separating_normal().
+    auto triangle_solid_window = [&](const Triangle3& moving) {
+      const Pose& P = pb.shapes[0].offset;
+      const Vec3 n = separating_normal(moving, pb.shapes[0], P);
+      if (!(n.norm() > 0)) return 0.0;
+      return turning.above(moving, 0.0, n, solid_support(pb.shapes[0], P, n), margin);
+    };
+    auto world = [&](const Triangle3& t) { return Triangle3{world_a(t[0]), world_a(t[1]), world_a(t[2])}; };
     search_stack.clear();
     {
       const int nb = solid ? -1 : 0;
@@ -381,26 +432,41 @@ struct Marcher {
           if (s.nb < 0 && pb.floor) {  // a triangle's lowest point is a vertex
             d = std::min({up.dot(ta[0]), up.dot(ta[1]), up.dot(ta[2])}) + above;
             if (!(d > margin)) return false;
-            best = std::min(best, ratio(d - margin, s.v));
+            const double by_speed = ratio(d - margin, s.v);
+            best = std::min(best, turn_a && std::min(by_speed, H) < best ? combine(by_speed, solid_window(Vec3::Zero(), world(ta), 0.0)) : by_speed);
             continue;
           }
           if (s.nb < 0) {
             const CoverSphere ball = triangle_ball(ta);
-            if (skip(ratio(ball_primitive_distance(ball.centre, ball.radius, pb.shapes[0], at) - margin, s.v))) continue;
+            const double by_ball = ratio(ball_primitive_distance(ball.centre, ball.radius, pb.shapes[0], at) - margin, s.v);
+            const Vec3 cw = world_a(ball.centre);
+            if (turn_a ? skip(std::min(by_ball, H)) || skip(combine(by_ball, solid_window(cw, std::array<Vec3, 1>{cw}, ball.radius))) : skip(by_ball)) continue;
             d = triangle_solid_distance({to_solid * (ta[0] - at.p), to_solid * (ta[1] - at.p), to_solid * (ta[2] - at.p)}, pb.shapes[0]);
             if (!(d > margin)) return false;
-            best = std::min(best, ratio(d - margin, s.v));
+            const double by_speed = ratio(d - margin, s.v);
+            best = std::min(best, turn_a && std::min(by_speed, H) < best ? combine(by_speed, triangle_solid_window(world(ta))) : by_speed);
             continue;
           }
           const CoverSphere ba = triangle_ball(ta);
           const Vec3 n = (ta[1] - ta[0]).cross(ta[2] - ta[0]).normalized();
           for (const Triangle3& tb : moved) {
             const CoverSphere bb = triangle_ball(tb);
-            if (skip(ratio((ba.centre - bb.centre).norm() - ba.radius - bb.radius - margin, s.v))) continue;
-            if (n.allFinite() && skip(ratio(gap_along(n, ta, tb) - margin, s.v))) continue;  // the gap along a's normal bounds it too
+            double by_balls = ratio((ba.centre - bb.centre).norm() - ba.radius - bb.radius - margin, s.v);
+            if (turn_a || turn_b) {
+              by_balls = std::min(by_balls, H);
+              if (skip(by_balls)) continue;
+              const Vec3 wa = world_a(ba.centre), wb = world_a(bb.centre);
+              by_balls = std::max(by_balls, turn_a ? turning.balls(wa, ba.radius, wb, bb.radius, margin) : turning.balls(wb, bb.radius, wa, ba.radius, margin));
+            }
+            if (skip(by_balls)) continue;
+            if (!turn_a && !turn_b && n.allFinite() && skip(ratio(gap_along(n, ta, tb) - margin, s.v))) continue;  // the gap along a's normal bounds it too
             d = triangle_triangle_distance(ta, tb);
             if (!(d > margin)) return false;
-            best = std::min(best, ratio(d - margin, s.v));
+            const double by_speed = ratio(d - margin, s.v);
+            if (!(std::min(by_speed, H) < best)) continue;
+            if (turn_a) best = std::min(best, combine(by_speed, triangles_window(world(ta), world(tb))));
+            else if (turn_b) best = std::min(best, combine(by_speed, triangles_window(world(tb), world(ta))));
+            else best = by_speed;
           }
         }
         continue;
@@ -420,15 +486,19 @@ struct Marcher {
     return true;
   }
 
-  // The window of the certificate: a few times the pair's last radius
-  // (the speed bounds grow with it), narrowed when the answer is much
-  // smaller than the window it was computed on.
+  // The window H the speed bounds are taken on: the certified radius is at
+  // most H, and the bounds — and the node pairs the search visits — grow
+  // with H. Twice the pair's last radius: on the benchmark pose 1.25, 1.5,
+  // 2.2, 3 and 5 times took 1.1–3.5× as long (docs/performance.md). A
+  // radius far below its window is computed again on a window twice it.
   std::vector<double> last_radius;
   bool query_triangles(int i, double psi, const PartPoses& poses, double& r) {
-    double H = last_radius[i] > 0 ? std::min(kWholeCircle, 3 * last_radius[i]) : 0.5;
+    double H = last_radius[i] > 0 ? std::min(kWholeCircle, 2 * last_radius[i]) : 0.5;
     for (int tries = 0;; ++tries) {
       if (!triangles(i, poses, psi, H, r)) return false;
-      if (tries == 2 || !(r < H / 8)) break;
+      // r = 0: a speed bound is +∞ on the window (a singular q2 = 0 or
+      // q6 = 0 inside it): narrower windows until it is finite.
+      if (r > 0 ? tries >= 2 || !(r < H / 8) : H < 1e-12) break;
       H = r > 0 ? 2 * r : H / 16;
     }
     ++bound_queries;

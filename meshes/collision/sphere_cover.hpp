@@ -25,19 +25,23 @@ struct CoverSphere {
 // Spheres covering every shape (`cell_m`: the grid of the mesh groups).
 std::vector<CoverSphere> sphere_cover(const std::vector<CollisionShape>& shapes, double cell_m);
 
-// A three-level tree of such spheres: node 0 the root, its children the
-// leaves grouped by a grid 3× coarser, their children the leaves; every
-// node's sphere contains the leaf spheres below it (so all the geometry
-// below it; the root's is fitted to the leaves, not to the groups).
+// A tree of such spheres: node 0 the root, its children the grid leaves
+// grouped by a grid 3× coarser, their children the grid leaves; with
+// `triangles`, a grid leaf of more than 4 mesh triangles gets a binary tree
+// of them below it (split at the median centroid along the longest side,
+// down to at most 4 triangles a leaf). Every node's sphere contains all
+// the geometry below it: the grid levels contain the grid leaves' spheres
+// (the root's is fitted to the leaves, not to the groups), a node of the
+// binary trees the vertices of its triangles.
 struct CoverNode {
   CoverSphere sphere;
   int first_child = 0, children = 0;  // children are nodes [first_child, first_child + children)
-  // Leaves of meshes: their triangles, [first_triangle, first_triangle + triangles) of `triangles`
-  // below; a leaf of a primitive has none (`primitive` is its shape's index).
+  // Mesh nodes from the grid leaves down: their triangles, [first_triangle, first_triangle +
+  // triangles) of `triangles` below; a leaf of a primitive has none (`primitive` is its shape's index).
   int first_triangle = 0, triangles = 0, primitive = -1;
 };
 using Triangle3 = std::array<Vec3, 3>;
-// With `triangles`, the mesh triangles (in the part's frame), leaf by leaf.
+// With `triangles`, the mesh triangles (in the part's frame), leaf by leaf, and the binary trees.
 std::vector<CoverNode> sphere_tree(const std::vector<CollisionShape>& shapes, double leaf_cell_m,
                                    std::vector<Triangle3>* triangles = nullptr);
 

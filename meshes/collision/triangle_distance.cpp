@@ -110,6 +110,23 @@ double gap_along(const Vec3& u, const Triangle3& a, const Triangle3& b) {
   return std::max(std::min({b0, b1, b2}) - std::max({a0, a1, a2}), std::min({a0, a1, a2}) - std::max({b0, b1, b2}));
 }
 
+double triangle_triangle_nearest(const Triangle3& a, const Triangle3& b, Vec3& pa, Vec3& pb) {
+  double d = std::numeric_limits<double>::infinity();
+  for (int side = 0; side < 2; ++side) {
+    const Triangle3 &edges = side ? b : a, &face = side ? a : b;
+    for (int e = 0; e < 3; ++e) {
+      const Vec3 &p0 = edges[e], &p1 = edges[(e + 1) % 3];
+      const SegmentTriangle st = segment_triangle(p0, p1, face);
+      if (!(st.distance < d)) continue;
+      d = st.distance;
+      const Vec3 on_edge = p0 + st.s * (p1 - p0), on_face = closest_on_triangle(on_edge, face);
+      pa = side ? on_face : on_edge;
+      pb = side ? on_edge : on_face;
+    }
+  }
+  return d;
+}
+
 double triangle_triangle_distance(const Triangle3& a, const Triangle3& b) {
   double d = std::numeric_limits<double>::infinity();
   for (int e = 0; e < 3 && d > 0; ++e)

@@ -49,6 +49,10 @@ double gap_along(const Vec3& u, const Triangle3& a, const Triangle3& b);
 // edge–triangle distances.
 double triangle_triangle_distance(const Triangle3& a, const Triangle3& b);
 
+// A nearest pair (pa on a, pb on b) of two triangles, by the same six
+// edge–triangle distances; returns their distance.
+double triangle_triangle_nearest(const Triangle3& a, const Triangle3& b, Vec3& pa, Vec3& pb);
+
 // The distance from the triangle (in the box's frame: centred, axis-aligned,
 // half extents `half`) to the solid box; 0 when they intersect. Two convex
 // polytopes that do not meet have a nearest pair made of a vertex of one

@@ -21,6 +21,8 @@
 #include "meshes/collision/environment.hpp"
 #include "meshes/collision/free_arcs.hpp"
 #include "meshes/collision/motion_bound.hpp"
+#include "meshes/collision/triangle_distance.hpp"
+#include "meshes/collision/turning.hpp"
 #include "tests/support/cli_run.hpp"
 #include "tests/support/test_support.hpp"
 #include "tests/support/urdf_chain.hpp"
@@ -225,6 +227,119 @@ TEST(MotionBound, BoundsFiniteDifferenceSpeeds) {
     }
   }
   EXPECT_GT(checked, 10000);
+}
+
+// Links 3 and 4 turn about the S–W line (turning.hpp): their points at
+// ψ₀ + δ, from the IK and FK, are Turning's rotation of those at ψ₀; the
+// closed-form windows of two balls and of a ball above a plane hold at
+// every δ of a dense grid inside them and fail just outside (where finite).
+TEST(Turning, LinksThreeAndFourTurnAboutTheShoulderWristLine) {
+  const Robot& r = iiwa7();
+  std::mt19937_64 rng(16);
+  std::uniform_real_distribution<double> upsi(-kPi, kPi), u(-1, 1);
+  int checked = 0, windows = 0, finite = 0;
+  for (int pose = 0; pose < 10; ++pose) {
+    const Joints q0 = test::random_q_within(r, rng);
+    const SwivelForms forms = swivel_forms(r, flange_pose(r, q0));
+    if (forms.reach != Reach::Ok) continue;
+    const Turning turning{forms.shoulder, forms.u_sw};
+    for (int gc = 0; gc < 8; ++gc) {
+      const double psi = upsi(rng), delta = 0.7 * u(rng);
+      const IkSolution a = joints_at(r, forms, psi, gc), b = joints_at(r, forms, psi + delta, gc);
+      if (a.singular || b.singular) continue;
+      const ArmFrames fa = fk(r, a.q), fb = fk(r, b.q);
+      for (int k : {3, 4}) {
+        const Vec3 local(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng));
+        const Vec3 x0 = fa.frames[k].R * local + fa.frames[k].p, x1 = fb.frames[k].R * local + fb.frames[k].p;
+        const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
+        double A, P, Q;
+        turning.along(x0, n, A, P, Q);
+        EXPECT_NEAR(n.dot(x1), A + P * std::cos(delta) + Q * std::sin(delta), 1e-12) << "body " << k << " gc " << gc;
+        ++checked;
+      }
+      // Windows: a turning ball (around a point of link 3) against a fixed ball and a plane.
+      const Vec3 c = fa.frames[3].R * Vec3(0.05, 0, 0.1) + fa.frames[3].p;
+      const Vec3 y = c + Vec3(u(rng), u(rng), u(rng)).normalized() * (0.1 + 0.2 * std::abs(u(rng)));
+      const double rc = 0.03, ry = 0.04, g = 0.001;
+      const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
+      const double h = n.dot(c) - rc - g - 0.05 * std::abs(u(rng));  // c's ball above the plane by up to 5 cm
+      const double wb = turning.balls(c, rc, y, ry, g), wp = turning.above(std::array<Vec3, 1>{c}, rc, n, h, g);
+      auto at = [&](double d) {
+        const Vec3 rr = c - forms.shoulder, par = forms.u_sw * forms.u_sw.dot(rr), perp = rr - par;
+        return Vec3(forms.shoulder + par + std::cos(d) * perp + std::sin(d) * forms.u_sw.cross(perp));
+      };
+      const std::function<bool(double)> ball_apart = [&](double d) { return (at(d) - y).norm() > rc + ry + g - 1e-12; };
+      const std::function<bool(double)> plane_apart = [&](double d) { return n.dot(at(d)) - rc > h + g - 1e-12; };
+      for (const auto& [w, apart] : {std::pair{wb, ball_apart}, std::pair{wp, plane_apart}}) {
+        ++windows;
+        const double span = std::min(w, kPi);
+        for (int i = -200; i <= 200; ++i) EXPECT_TRUE(apart(span * i / 200.0)) << "inside the window " << w;
+        if (w < kPi) {
+          ++finite;
+          EXPECT_FALSE(apart(w + 1e-6) && apart(-w - 1e-6)) << "the window " << w << " could be wider";
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(windows, 100);
+  EXPECT_GT(finite, 30);
+}
+
+// separating_normal(): the plane n·y = solid_support(n) has the solid on
+// one side (every sampled surface point below it) and, for spheres and the
+// sides of cylinders, the whole triangle on the other; for boxes (a few
+// alternating projections) at least most of the time.
+TEST(Turning, SeparatingPlanesOfTrianglesAndSolids) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  CollisionShape box, cyl, sph;
+  box.kind = CollisionShape::Kind::Box, box.size = Vec3(0.2, 0.1, 0.3);
+  cyl.kind = CollisionShape::Kind::Cylinder, cyl.radius = 0.06, cyl.length = 0.5;
+  sph.kind = CollisionShape::Kind::Sphere, sph.radius = 0.08;
+  Pose T;
+  T.R = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  T.p = Vec3(0.3, -0.2, 0.5);
+  int separated[3] = {0, 0, 0}, tried[3] = {0, 0, 0};
+  for (int k = 0; k < 3000; ++k) {
+    const int which = k % 3;
+    const CollisionShape& s = which == 0 ? box : which == 1 ? cyl : sph;
+    const Vec3 c = T.p + 0.4 * Vec3(u(rng), u(rng), u(rng));
+    const Triangle3 t{c + 0.05 * Vec3(u(rng), u(rng), u(rng)), c + 0.05 * Vec3(u(rng), u(rng), u(rng)), c + 0.05 * Vec3(u(rng), u(rng), u(rng))};
+    const Triangle3 local{T.R.transpose() * (t[0] - T.p), T.R.transpose() * (t[1] - T.p), T.R.transpose() * (t[2] - T.p)};
+    const double d = triangle_solid_distance(local, s);
+    if (!(d > 1e-3)) continue;
+    const Vec3 n = separating_normal(t, s, T);
+    ASSERT_NEAR(n.norm(), 1.0, 1e-12);
+    const double h = solid_support(s, T, n);
+    // The support is the solid's farthest point along n: points of the solid are below, one is on it.
+    for (int i = 0; i < 50; ++i) {
+      const Vec3 x = nearest_on_solid(s, T, T.p + Vec3(u(rng), u(rng), u(rng)));  // a point of the solid
+      EXPECT_LE(n.dot(x), h + 1e-12);
+    }
+    // …and its farthest points reach it: the box's corners, the cylinder's rims (3600 points each), the sphere's pole.
+    double reach = -1e9;
+    if (which == 0) {
+      for (int c = 0; c < 8; ++c)
+        reach = std::max(reach, n.dot(T.R * Vec3(c & 1 ? 0.1 : -0.1, c & 2 ? 0.05 : -0.05, c & 4 ? 0.15 : -0.15) + T.p));
+    } else if (which == 1) {
+      for (int i = 0; i < 3600; ++i)
+        for (double z : {-0.25, 0.25})
+          reach = std::max(reach, n.dot(T.R * Vec3(0.06 * std::cos(i * kPi / 1800), 0.06 * std::sin(i * kPi / 1800), z) + T.p));
+    } else {
+      reach = n.dot(T.p + 0.08 * n);
+    }
+    EXPECT_NEAR(reach, h, 1e-7) << which;
+    ++tried[which];
+    const bool side = which == 1 ? triangle_cylinder_distance(local, cyl.radius, cyl.length).exact : true;
+    const bool apart = std::min({n.dot(t[0]), n.dot(t[1]), n.dot(t[2])}) > h;
+    separated[which] += apart;
+    if (which == 2 || (which == 1 && side)) {
+      EXPECT_TRUE(apart) << k;
+    }
+  }
+  for (int w = 0; w < 3; ++w) EXPECT_GT(tried[w], 200) << w;
+  EXPECT_GT(separated[0], 0.9 * tried[0]);
 }
 
 // The sphere covers contain the geometry: every triangle lies in one leaf

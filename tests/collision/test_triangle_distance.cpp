@@ -130,6 +130,11 @@ TEST(TriangleDistance, TriangleTriangleIsFclsAndDenseSampling) {
   for (int k = 0; k < 3000; ++k) {
     const Triangle3 a = random_triangle(rng, 0.1, 0.1), b = random_triangle(rng, 0.1, 0.1);
     const double d = triangle_triangle_distance(a, b);
+    Vec3 pa, pb;  // the nearest pair: on a, on b, that far apart
+    EXPECT_NEAR(triangle_triangle_nearest(a, b, pa, pb), d, 1e-15) << k;
+    EXPECT_NEAR((pa - pb).norm(), d, 1e-12) << k;
+    EXPECT_LT((closest_on_triangle(pa, a) - pa).norm(), 1e-12) << k;
+    EXPECT_LT((closest_on_triangle(pb, b) - pb).norm(), 1e-12) << k;
     fcl::Vector3d P, Q;
     const double ref = fcl::detail::TriangleDistance<double>::triDistance(a[0], a[1], a[2], b[0], b[1], b[2], P, Q);
     EXPECT_NEAR(d, ref, 1e-12) << k;
