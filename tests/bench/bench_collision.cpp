@@ -33,6 +33,7 @@ struct CollisionData {
   std::optional<CollisionScene> scene;
   Pose pose;
   int blocked_configurations = 0;
+  std::vector<Pose> more;  // the next poses of the sequence blocked in ≥ 4 configurations (8 in all)
 };
 
 CollisionData& data() {
@@ -173,7 +174,33 @@ bool setup() {
     int differ = 0;
     for (int gc = 0; gc < 8; ++gc) differ += fast[gc] != smp[gc];
     std::printf("collision: in_collision() and FCL alone differ in %d of 8 configurations' samples\n", differ);
-    return unsound == 0 && disagree == 0 && differ == 0 && builtin_setup();
+    // Seven more poses of the same sequence, each checked the same way (unsound and far disagreements).
+    int more_bad = 0;
+    while (d.more.size() < 7 && ++tries < 5000) {
+      Joints qm;
+      for (int i = 0; i < 7; ++i) qm[i] = std::uniform_real_distribution<double>(robot.lower_rad[i] + 0.1, robot.upper_rad[i] - 0.1)(rng);
+      const Pose pm = flange_pose(robot, qm);
+      const SwivelForms fm = swivel_forms(robot, pm);
+      if (fm.reach != Reach::Ok) continue;
+      const FreeArcs fam = free_arcs(*d.scene, fm, feasible_arcs(robot, fm));
+      int bm = 0;
+      for (const auto& c : fam.gc) bm += c.collisions.empty() ? 0 : 1;
+      if (bm < 4) continue;
+      const auto sm = sampled(*d.scene, fm, nullptr);
+      for (int gc = 0; gc < 8; ++gc)
+        for (int k = 0; k < 360; ++k) {
+          const double psi = -kPi + k * (2 * kPi / 360);
+          const bool reported = contains(fam.gc[gc].free, psi);
+          bool near = false;
+          for (const auto& iv : fam.gc[gc].free) near |= std::abs(psi - iv.lo) < kPi / 180 || std::abs(psi - iv.hi) < kPi / 180;
+          for (const auto& b : fam.gc[gc].collisions) near |= std::abs(psi - b.psi.lo) < kPi / 180 || std::abs(psi - b.psi.hi) < kPi / 180;
+          more_bad += (reported && !sm[gc][k]) || (reported != bool(sm[gc][k]) && !near);
+        }
+      d.more.push_back(pm);
+    }
+    std::printf("collision: %zu more poses blocked in >= 4 configurations; sampled vs certified: %d unsound or far disagreements\n",
+                d.more.size(), more_bad);
+    return unsound == 0 && disagree == 0 && differ == 0 && more_bad == 0 && builtin_setup();
   }
   std::printf("collision: no pose with blocked arcs found\n");
   return false;
@@ -200,6 +227,30 @@ void BM_CollisionSampled360x8(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CollisionSampled360x8)->Unit(benchmark::kMillisecond);
+
+// The same on eight poses (the one above and the next seven of its sequence).
+void BM_CollisionFreeArcsEightPoses(benchmark::State& state) {
+  const CollisionData& d = data();
+  if (!d.scene || d.more.size() < 7) return state.SkipWithError("no URDF or fewer than 8 poses");
+  for (auto _ : state)
+    for (const Pose& pose : {d.pose, d.more[0], d.more[1], d.more[2], d.more[3], d.more[4], d.more[5], d.more[6]}) {
+      const SwivelForms f = swivel_forms(d.scene->robot, pose);
+      const FreeArcs fa = free_arcs(*d.scene, f, feasible_arcs(d.scene->robot, f));
+      benchmark::DoNotOptimize(fa.union_free.data());
+    }
+}
+BENCHMARK(BM_CollisionFreeArcsEightPoses)->Unit(benchmark::kMillisecond);
+
+void BM_CollisionSampledEightPoses(benchmark::State& state) {
+  const CollisionData& d = data();
+  if (!d.scene || d.more.size() < 7) return state.SkipWithError("no URDF or fewer than 8 poses");
+  for (auto _ : state)
+    for (const Pose& pose : {d.pose, d.more[0], d.more[1], d.more[2], d.more[3], d.more[4], d.more[5], d.more[6]}) {
+      const auto smp = sampled(*d.scene, swivel_forms(d.scene->robot, pose), nullptr, false, kFclDefaultGjkTolerance);
+      benchmark::DoNotOptimize(smp.data());
+    }
+}
+BENCHMARK(BM_CollisionSampledEightPoses)->Unit(benchmark::kMillisecond);
 
 void BM_CollisionFreeArcsBuiltinWall(benchmark::State& state) {
   const BuiltinData& d = builtin_data();
@@ -245,6 +296,10 @@ const bool registered = swivel::bench::add_suite({"collision", setup, [](const s
   if (e == t.end() || s == t.end() || e->second.cpu_ns <= 0) return;
   std::printf("collision arcs, all 8 configurations of one pose: certified %.2f ms, sampled 360x8 %.2f ms, sampled/certified %.1fx\n",
               e->second.cpu_ns * 1e-6, s->second.cpu_ns * 1e-6, s->second.cpu_ns / e->second.cpu_ns);
+  const auto e8 = t.find("BM_CollisionFreeArcsEightPoses"), s8 = t.find("BM_CollisionSampledEightPoses");
+  if (e8 == t.end() || s8 == t.end() || e8->second.cpu_ns <= 0) return;
+  std::printf("collision arcs, eight poses: certified %.1f ms, sampled %.1f ms, sampled/certified %.1fx\n", e8->second.cpu_ns * 1e-6,
+              s8->second.cpu_ns * 1e-6, s8->second.cpu_ns / e8->second.cpu_ns);
 }});
 
 }  // namespace
