@@ -441,7 +441,12 @@ struct Marcher {
             const double by_ball = ratio(ball_primitive_distance(ball.centre, ball.radius, pb.shapes[0], at) - margin, s.v);
             const Vec3 cw = world_a(ball.centre);
             if (turn_a ? skip(std::min(by_ball, H)) || skip(combine(by_ball, solid_window(cw, std::array<Vec3, 1>{cw}, ball.radius))) : skip(by_ball)) continue;
-            d = triangle_solid_distance({to_solid * (ta[0] - at.p), to_solid * (ta[1] - at.p), to_solid * (ta[2] - at.p)}, pb.shapes[0]);
+            const Triangle3 local{to_solid * (ta[0] - at.p), to_solid * (ta[1] - at.p), to_solid * (ta[2] - at.p)};
+            if (pb.shapes[0].kind == CollisionShape::Kind::Cylinder) {  // the capsule's bound first: GJK only where it matters
+              const CylinderDistance cd = triangle_cylinder_distance(local, pb.shapes[0].radius, pb.shapes[0].length);
+              if (!cd.exact && cd.distance > margin && skip(ratio(cd.distance - margin, s.v))) continue;
+            }
+            d = triangle_solid_distance(local, pb.shapes[0]);
             if (!(d > margin)) return false;
             const double by_speed = ratio(d - margin, s.v);
             best = std::min(best, turn_a && std::min(by_speed, H) < best ? combine(by_speed, triangle_solid_window(world(ta))) : by_speed);

@@ -8,7 +8,7 @@
 namespace swivel {
 
 double sinusoid_window(double P, double Q, double K) {
-  const double M = std::hypot(P, Q);
+  const double M = std::sqrt(P * P + Q * Q);  // std::hypot is ~10x slower here
   if (M <= K) return std::numeric_limits<double>::infinity();
   if (!(P < K)) return 0.0;
   const double theta = std::acos(std::clamp(K / M, -1.0, 1.0)), phi = std::atan2(Q, P);  // φ ∈ (−π, π], |φ| ≥ θ
@@ -48,7 +48,7 @@ Vec3 nearest_on_solid(const CollisionShape& s, const Pose& T, const Vec3& x) {
   if (s.kind == CollisionShape::Kind::Box) {
     l = l.cwiseMax(-0.5 * s.size).cwiseMin(0.5 * s.size);
   } else if (s.kind == CollisionShape::Kind::Cylinder) {
-    const double rho = std::hypot(l.x(), l.y());
+    const double rho = std::sqrt(l.x() * l.x() + l.y() * l.y());
     if (rho > s.radius) l.x() *= s.radius / rho, l.y() *= s.radius / rho;
     l.z() = std::clamp(l.z(), -0.5 * s.length, 0.5 * s.length);
   } else {
