@@ -120,6 +120,51 @@ obstacles:
   return differ == 0;
 }
 
+// The next pose of the seeded sequence whose free arcs are blocked in at
+// least 4 configurations (`tries` counts the poses drawn).
+struct BlockedPose {
+  Pose pose;
+  SwivelForms forms;
+  FreeArcs arcs;
+  int blocked = 0;
+};
+std::optional<BlockedPose> next_blocked_pose(const CollisionScene& s, std::mt19937_64& rng, int& tries, int max_tries) {
+  const Robot& robot = s.robot;
+  for (; tries < max_tries; ++tries) {
+    Joints q;
+    for (int i = 0; i < 7; ++i) q[i] = std::uniform_real_distribution<double>(robot.lower_rad[i] + 0.1, robot.upper_rad[i] - 0.1)(rng);
+    BlockedPose b;
+    b.pose = flange_pose(robot, q);
+    b.forms = swivel_forms(robot, b.pose);
+    if (b.forms.reach != Reach::Ok) continue;
+    b.arcs = free_arcs(s, b.forms, feasible_arcs(robot, b.forms));
+    for (const auto& c : b.arcs.gc) b.blocked += c.collisions.empty() ? 0 : 1;
+    if (b.blocked >= 4) {
+      ++tries;
+      return b;
+    }
+  }
+  return std::nullopt;
+}
+
+// The certified arcs against the samples: samples reported free that
+// collide, and disagreements farther than 1° from a reported boundary.
+std::pair<int, int> compare(const FreeArcs& fa, const std::array<std::vector<char>, 8>& smp) {
+  int unsound = 0, disagree = 0;
+  for (int gc = 0; gc < 8; ++gc)
+    for (int k = 0; k < 360; ++k) {
+      const double psi = -kPi + k * (2 * kPi / 360);
+      const bool reported = contains(fa.gc[gc].free, psi);
+      if (reported && !smp[gc][k]) ++unsound;
+      if (reported == bool(smp[gc][k])) continue;
+      bool near = false;
+      for (const auto& iv : fa.gc[gc].free) near |= std::abs(psi - iv.lo) < kPi / 180 || std::abs(psi - iv.hi) < kPi / 180;
+      for (const auto& b : fa.gc[gc].collisions) near |= std::abs(psi - b.psi.lo) < kPi / 180 || std::abs(psi - b.psi.hi) < kPi / 180;
+      disagree += !near;
+    }
+  return {unsound, disagree};
+}
+
 bool setup() {
   const std::string urdf = urdf_path();
   if (!std::filesystem::exists(urdf)) {
@@ -129,81 +174,43 @@ bool setup() {
   CollisionData& d = data();
   const Robot robot = load_robot("iiwa7");
   d.scene = make_scene(robot, urdf_collision_model(urdf, robot), environment());
-  // The first random pose whose free arcs are blocked in at least 4 configurations.
   std::mt19937_64 rng(2015);
-  for (int tries = 0; tries < 500; ++tries) {
-    Joints q;
-    for (int i = 0; i < 7; ++i) q[i] = std::uniform_real_distribution<double>(robot.lower_rad[i] + 0.1, robot.upper_rad[i] - 0.1)(rng);
-    const Pose pose = flange_pose(robot, q);
-    const SwivelForms f = swivel_forms(robot, pose);
-    if (f.reach != Reach::Ok) continue;
-    const FreeArcs fa = free_arcs(*d.scene, f, feasible_arcs(robot, f));
-    int blocked = 0;
-    for (const auto& c : fa.gc) blocked += c.collisions.empty() ? 0 : 1;
-    if (blocked < 4) continue;
-    d.pose = pose;
-    d.blocked_configurations = blocked;
-    // Check against the samples.
-    size_t checks = 0;
-    const auto smp = sampled(*d.scene, f, &checks);
-    int unsound = 0, disagree = 0, boundaries = 0;
-    for (int gc = 0; gc < 8; ++gc) {
-      boundaries += 2 * static_cast<int>(fa.gc[gc].free.size());
-      for (int k = 0; k < 360; ++k) {
-        const double psi = -kPi + k * (2 * kPi / 360);
-        const bool reported = contains(fa.gc[gc].free, psi);
-        if (reported && !smp[gc][k]) ++unsound;
-        if (reported != bool(smp[gc][k])) {
-          // Only allowed within 1° of a reported boundary.
-          bool near = false;
-          for (const auto& iv : fa.gc[gc].free)
-            near |= std::abs(psi - iv.lo) < kPi / 180 || std::abs(psi - iv.hi) < kPi / 180;
-          for (const auto& b : fa.gc[gc].collisions)
-            near |= std::abs(psi - b.psi.lo) < kPi / 180 || std::abs(psi - b.psi.hi) < kPi / 180;
-          if (!near) ++disagree;
-        }
-      }
-    }
-    std::printf("collision: %s, %zu triangles, %zu checked pairs; pose %d: %d configurations blocked, "
-                "%d free-arc ends, %zu FCL distance queries + %zu sphere-cover certificates (certified) vs %zu sampled collision checks x %zu pairs; "
-                "sampled vs certified: %d unsound, %d disagreements beyond 1 deg of a boundary\n",
-                d.scene->model.source.c_str(), d.scene->model.triangle_count(), d.scene->pairs.size(), tries, blocked, boundaries,
-                fa.distance_queries, fa.bound_queries, checks, d.scene->pairs.size(), unsound, disagree);
-    // in_collision() (covers first) against FCL alone at the same samples.
-    const auto fast = sampled(*d.scene, f, nullptr, true);
-    int differ = 0;
-    for (int gc = 0; gc < 8; ++gc) differ += fast[gc] != smp[gc];
-    std::printf("collision: in_collision() and FCL alone differ in %d of 8 configurations' samples\n", differ);
-    // Seven more poses of the same sequence, each checked the same way (unsound and far disagreements).
-    int more_bad = 0;
-    while (d.more.size() < 7 && ++tries < 5000) {
-      Joints qm;
-      for (int i = 0; i < 7; ++i) qm[i] = std::uniform_real_distribution<double>(robot.lower_rad[i] + 0.1, robot.upper_rad[i] - 0.1)(rng);
-      const Pose pm = flange_pose(robot, qm);
-      const SwivelForms fm = swivel_forms(robot, pm);
-      if (fm.reach != Reach::Ok) continue;
-      const FreeArcs fam = free_arcs(*d.scene, fm, feasible_arcs(robot, fm));
-      int bm = 0;
-      for (const auto& c : fam.gc) bm += c.collisions.empty() ? 0 : 1;
-      if (bm < 4) continue;
-      const auto sm = sampled(*d.scene, fm, nullptr);
-      for (int gc = 0; gc < 8; ++gc)
-        for (int k = 0; k < 360; ++k) {
-          const double psi = -kPi + k * (2 * kPi / 360);
-          const bool reported = contains(fam.gc[gc].free, psi);
-          bool near = false;
-          for (const auto& iv : fam.gc[gc].free) near |= std::abs(psi - iv.lo) < kPi / 180 || std::abs(psi - iv.hi) < kPi / 180;
-          for (const auto& b : fam.gc[gc].collisions) near |= std::abs(psi - b.psi.lo) < kPi / 180 || std::abs(psi - b.psi.hi) < kPi / 180;
-          more_bad += (reported && !sm[gc][k]) || (reported != bool(sm[gc][k]) && !near);
-        }
-      d.more.push_back(pm);
-    }
-    std::printf("collision: %zu more poses blocked in >= 4 configurations; sampled vs certified: %d unsound or far disagreements\n",
-                d.more.size(), more_bad);
-    return unsound == 0 && disagree == 0 && differ == 0 && more_bad == 0 && builtin_setup();
+  int tries = 0;
+  const auto first = next_blocked_pose(*d.scene, rng, tries, 500);
+  if (!first) {
+    std::printf("collision: no pose with blocked arcs found\n");
+    return false;
   }
-  std::printf("collision: no pose with blocked arcs found\n");
-  return false;
+  d.pose = first->pose;
+  d.blocked_configurations = first->blocked;
+  const FreeArcs& fa = first->arcs;
+  size_t checks = 0;
+  const auto smp = sampled(*d.scene, first->forms, &checks);
+  const auto [unsound, disagree] = compare(fa, smp);
+  int boundaries = 0;
+  for (const auto& c : fa.gc) boundaries += 2 * static_cast<int>(c.free.size());
+  std::printf("collision: %s, %zu triangles, %zu checked pairs; pose %d: %d configurations blocked, "
+              "%d free-arc ends, %zu FCL distance queries + %zu sphere-cover certificates (certified) vs %zu sampled collision checks x %zu pairs; "
+              "sampled vs certified: %d unsound, %d disagreements beyond 1 deg of a boundary\n",
+              d.scene->model.source.c_str(), d.scene->model.triangle_count(), d.scene->pairs.size(), tries - 1, first->blocked, boundaries,
+              fa.distance_queries, fa.bound_queries, checks, d.scene->pairs.size(), unsound, disagree);
+  // in_collision() (covers first) against FCL alone at the same samples.
+  const auto fast = sampled(*d.scene, first->forms, nullptr, true);
+  int differ = 0;
+  for (int gc = 0; gc < 8; ++gc) differ += fast[gc] != smp[gc];
+  std::printf("collision: in_collision() and FCL alone differ in %d of 8 configurations' samples\n", differ);
+  // Seven more poses of the same sequence, each checked the same way.
+  int more_bad = 0;
+  while (d.more.size() < 7) {
+    const auto next = next_blocked_pose(*d.scene, rng, tries, 5000);
+    if (!next) break;
+    const auto [u, g] = compare(next->arcs, sampled(*d.scene, next->forms, nullptr));
+    more_bad += u + g;
+    d.more.push_back(next->pose);
+  }
+  std::printf("collision: %zu more poses blocked in >= 4 configurations; sampled vs certified: %d unsound or far disagreements\n",
+              d.more.size(), more_bad);
+  return unsound == 0 && disagree == 0 && differ == 0 && more_bad == 0 && builtin_setup();
 }
 
 void BM_CollisionFreeArcsAll8(benchmark::State& state) {
