@@ -34,6 +34,11 @@ struct CollisionData {
   Pose pose;
   int blocked_configurations = 0;
   std::vector<Pose> more;  // the next poses of the sequence blocked in ≥ 4 configurations (8 in all)
+  std::vector<Pose> eight() const {
+    std::vector<Pose> all{pose};
+    all.insert(all.end(), more.begin(), more.end());
+    return all;
+  }
 };
 
 CollisionData& data() {
@@ -240,7 +245,7 @@ void BM_CollisionFreeArcsEightPoses(benchmark::State& state) {
   const CollisionData& d = data();
   if (!d.scene || d.more.size() < 7) return state.SkipWithError("no URDF or fewer than 8 poses");
   for (auto _ : state)
-    for (const Pose& pose : {d.pose, d.more[0], d.more[1], d.more[2], d.more[3], d.more[4], d.more[5], d.more[6]}) {
+    for (const Pose& pose : d.eight()) {
       const SwivelForms f = swivel_forms(d.scene->robot, pose);
       const FreeArcs fa = free_arcs(*d.scene, f, feasible_arcs(d.scene->robot, f));
       benchmark::DoNotOptimize(fa.union_free.data());
@@ -252,7 +257,7 @@ void BM_CollisionSampledEightPoses(benchmark::State& state) {
   const CollisionData& d = data();
   if (!d.scene || d.more.size() < 7) return state.SkipWithError("no URDF or fewer than 8 poses");
   for (auto _ : state)
-    for (const Pose& pose : {d.pose, d.more[0], d.more[1], d.more[2], d.more[3], d.more[4], d.more[5], d.more[6]}) {
+    for (const Pose& pose : d.eight()) {
       const auto smp = sampled(*d.scene, swivel_forms(d.scene->robot, pose), nullptr, false, kFclDefaultGjkTolerance);
       benchmark::DoNotOptimize(smp.data());
     }
