@@ -90,22 +90,12 @@ double cover_primitive_distance(const ScenePart& A, const Pose& Ta, const SceneP
         const Triangle3& tri = A.cover_triangles[t];
         const CoverSphere ball = triangle_ball(tri);  // a lower bound first
         if (pruned(ball_primitive_distance(ball.centre, ball.radius, sh, rel))) continue;
-        double d;
-        if (cylinder) {
-          const Triangle3 local{to_solid * (tri[0] - rel.p), to_solid * (tri[1] - rel.p), to_solid * (tri[2] - rel.p)};
+        const Triangle3 local{to_solid * (tri[0] - rel.p), to_solid * (tri[1] - rel.p), to_solid * (tri[2] - rel.p)};
+        if (cylinder) {  // where a cap may be nearest, the capsule's bound before GJK
           const CylinderDistance cd = triangle_cylinder_distance(local, sh.radius, sh.length);
-          d = cd.distance;
-          if (!cd.exact) {  // the nearest point may be on a cap: the capsule's bound, then GJK
-            if (pruned(d)) continue;
-            fcl::detail::GJKSolver_indep<double> solver;
-            solver.gjk_tolerance = 1e-9;
-            const bool apart = solver.shapeTriangleDistance(static_cast<const fcl::Cylinderd&>(*sh.geometry), to_fcl(rel), tri[0],
-                                                            tri[1], tri[2], &d);
-            if (!apart) d = 0;
-          }
-        } else {
-          d = triangle_sphere_distance(tri, rel.p, sh.radius);
+          if (!cd.exact && pruned(cd.distance)) continue;
         }
+        const double d = triangle_solid_distance(local, sh);
         best = std::min(best, std::max(d, 0.0));
         if (best <= stop_at) return best;
       }

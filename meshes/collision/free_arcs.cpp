@@ -310,7 +310,8 @@ struct Marcher {
     double key;  // the bound of every triangle pair below
   };
   std::vector<Search> search_stack;
-  std::vector<Triangle3> moved;
+  std::vector<Triangle3> moved;       // b's triangles of a leaf pair, in a's frame
+  std::vector<CoverSphere> moved_balls;  // and their balls
 
   bool triangles(int i, const PartPoses& poses, double psi, double H, double& r) {
     const CheckedPair& p = scene.pairs[i];
@@ -419,11 +420,13 @@ struct Marcher {
       if (A.children == 0 && kb == 0) {
         // Triangle pairs: the balls' bound first, then the distance.
         moved.clear();
+        moved_balls.clear();
         if (s.nb >= 0) {
           const CoverNode& B = pb.cover[s.nb];
           for (int t = B.first_triangle; t < B.first_triangle + B.triangles; ++t) {
             const Triangle3& x = pb.cover_triangles[t];
             moved.push_back({rel.R * x[0] + rel.p, rel.R * x[1] + rel.p, rel.R * x[2] + rel.p});
+            moved_balls.push_back(triangle_ball(moved.back()));
           }
         }
         for (int t = A.first_triangle; t < A.first_triangle + A.triangles; ++t) {
@@ -454,8 +457,9 @@ struct Marcher {
           }
           const CoverSphere ba = triangle_ball(ta);
           const Vec3 n = (ta[1] - ta[0]).cross(ta[2] - ta[0]).normalized();
-          for (const Triangle3& tb : moved) {
-            const CoverSphere bb = triangle_ball(tb);
+          for (size_t m = 0; m < moved.size(); ++m) {
+            const Triangle3& tb = moved[m];
+            const CoverSphere& bb = moved_balls[m];
             double by_balls = ratio((ba.centre - bb.centre).norm() - ba.radius - bb.radius - margin, s.v);
             if (turn_a || turn_b) {
               by_balls = std::min(by_balls, H);
