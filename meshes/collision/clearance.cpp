@@ -307,21 +307,36 @@ double penetration_depth(const CollisionScene& scene, const CheckedPair& pair, c
   const CollisionShape& sh = B.shapes[0];
   const Pose rel = compose(inverse(pose_of(A, poses)), sh.offset);  // the solid in A's frame
   const Eigen::Matrix3d to_solid = rel.R.transpose();
-  // How far a point (in the solid's frame) is inside: its distance to the boundary, ≤ 0 outside.
+  // How far a point (in the solid's frame) is inside: its distance to the
+  // boundary, ≤ 0 outside; 1-Lipschitz (a minimum of distances to planes,
+  // a cylinder's side, a sphere), so a node's ball of centre depth d and
+  // radius ρ holds depths within d ± ρ only, and ≥ d − ρ at its vertices.
   auto depth = [&](const Vec3& x) {
     if (sh.kind == CollisionShape::Kind::Sphere) return sh.radius - x.norm();
     return std::min(sh.radius - std::sqrt(x.x() * x.x() + x.y() * x.y()), 0.5 * sh.length - std::abs(x.z()));
   };
+  // Branch and bound for the maximum: a node whose d + ρ does not beat the
+  // deepest found is skipped; the deepest child is opened first.
   double deepest = 0;
-  std::vector<int> stack{0};
+  std::vector<std::pair<double, int>> stack{{std::numeric_limits<double>::infinity(), 0}};  // (d + ρ, node)
   while (!stack.empty()) {
-    const CoverNode& node = A.cover[stack.back()];
+    const auto [upper, n] = stack.back();
     stack.pop_back();
-    if (!(ball_primitive_distance(node.sphere.centre, node.sphere.radius, sh, rel) < 0)) continue;  // wholly outside
-    for (int c = node.first_child; c < node.first_child + node.children; ++c) stack.push_back(c);
-    if (node.children > 0) continue;
-    for (int t = node.first_triangle; t < node.first_triangle + node.triangles; ++t)
-      for (const Vec3& v : A.cover_triangles[t]) deepest = std::max(deepest, depth(to_solid * (v - rel.p)));
+    if (!(upper > deepest)) continue;
+    const CoverNode& node = A.cover[n];
+    if (node.children == 0) {
+      for (int t = node.first_triangle; t < node.first_triangle + node.triangles; ++t)
+        for (const Vec3& v : A.cover_triangles[t]) deepest = std::max(deepest, depth(to_solid * (v - rel.p)));
+      continue;
+    }
+    const size_t mark = stack.size();
+    for (int c = node.first_child; c < node.first_child + node.children; ++c) {
+      const CoverSphere& b = A.cover[c].sphere;
+      const double d = depth(to_solid * (b.centre - rel.p));
+      if (A.cover[c].children > 0 || A.cover[c].triangles > 0) deepest = std::max(deepest, d - b.radius);  // some vertex is inside the ball
+      if (d + b.radius > deepest) stack.push_back({d + b.radius, c});
+    }
+    std::sort(stack.begin() + mark, stack.end());  // the largest bound last: popped first
   }
   return deepest;
 }

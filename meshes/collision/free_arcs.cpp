@@ -7,20 +7,26 @@
 //    padding − ε for every node pair (motion_bound.hpp). The covers alone
 //    are taken when their window is at least cheap_ratio of the best any
 //    exact distance could give; else FCL's collision test (where the covers
-//    may touch) and distance d raise every D_ij to at least d. ψ₀ is free
-//    when every pair is certified there; the march moves to the nearest
-//    certificate end.
+//    may touch) and distance d raise every D_ij to at least d. Mesh pairs
+//    are certified by a branch and bound over their triangles instead
+//    (triangles()). ψ₀ is free when every pair is certified there; the march
+//    moves to the nearest certificate end.
+//  - a pair's query may be centred ahead of ψ₀ (certify()); links 3 and 4
+//    against what does not move with ψ are certified on [ψ₀, ψ₀ + r]; and a
+//    window certified in a configuration that moves the pair alike
+//    (PoseShare, shared_mask()) is taken as it is.
 //  - when the steps shrink below tolerance/4 (a contact ahead), it probes
 //    tolerance/2 ahead: a collision there starts a blocked arc, found to end
 //    by steps of blocked_step_rad and bisection to tolerance/4.
 // Only certified windows are reported free; whatever is not covered is
 // blocked. Pairs between parts that do not move with ψ (base, flange, tool,
-// obstacles; link 1 against the floor) get one query per configuration.
+// obstacles; link 1 against the floor) get one query per pose.
 #include "meshes/collision/free_arcs.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "meshes/collision/motion_bound.hpp"
 #include "meshes/collision/triangle_distance.hpp"
@@ -32,12 +38,35 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kWholeCircle = 2 * kPi;
 
+// The speed bounds of configuration gc: those of its elbow (motion_bound()
+// depends on gc & 2 only: the flips change the joints' signs, not their
+// rates, nor ⁰R₃), made once per pose.
+const MotionBound& motion_of(PoseShare& share, const CollisionScene& scene, const SwivelForms& forms, int gc) {
+  std::optional<MotionBound>& m = share.motion[(gc & 2) ? 1 : 0];
+  if (!m) m = motion_bound(scene, forms, gc);
+  return *m;
+}
+
+// Of windows sorted by lo, one holding ψ (lo ≤ ψ < hi), or null: the
+// latest few starting at or before ψ are looked at.
+const Interval* window_holding(const std::vector<Interval>& w, double psi) {
+  auto it = std::upper_bound(w.begin(), w.end(), psi, [](double x, const Interval& v) { return x < v.lo; });
+  for (int k = 0; k < 4 && it != w.begin(); ++k) {
+    --it;
+    if (psi < it->hi) return &*it;
+  }
+  return nullptr;
+}
+void add_window(std::vector<Interval>& w, const Interval& v) {
+  w.insert(std::upper_bound(w.begin(), w.end(), v.lo, [](double x, const Interval& u) { return x < u.lo; }), v);
+}
+
 struct Marcher {
   const CollisionScene& scene;
   const SwivelForms& forms;
   int gc;
   const FreeArcOptions& opt;
-  MotionBound mb;
+  const MotionBound& mb;
   size_t queries = 0;
 
   struct Cert {
@@ -48,6 +77,8 @@ struct Marcher {
   // (parts fixed with the base or the flange, link 1 against the floor):
   // −1 not known yet, 0 apart, 1 touching; shared by the 8 configurations.
   std::vector<signed char>& statics;
+  PoseShare& share;
+  std::vector<int> share_key;  // per pair: gc & shared_mask(), the index into share.windows
   std::vector<Cert> cert;
   std::vector<double> slack;  // per pair
   std::vector<bool> exact;    // per pair: pair_distance is exact whatever rel_err (distance_is_exact)
@@ -61,9 +92,12 @@ struct Marcher {
   std::vector<Event> events;
   int hint = -1;  // the pair that collided last: tried first
 
-  Marcher(const CollisionScene& s, const SwivelForms& f, int g, const FreeArcOptions& o, std::vector<signed char>& st)
-      : scene(s), forms(f), gc(g), opt(o), mb(motion_bound(s, f, g)), statics(st) {
+  Marcher(const CollisionScene& s, const SwivelForms& f, int g, const FreeArcOptions& o, PoseShare& sh)
+      : scene(s), forms(f), gc(g), opt(o), mb(motion_of(sh, s, f, g)), statics(sh.statics), share(sh) {
     statics.resize(s.pairs.size(), -1);
+    share.windows.resize(s.pairs.size());
+    share.blocked.resize(s.pairs.size());
+    for (const CheckedPair& p : s.pairs) share_key.push_back(g & shared_mask(s.parts[p.a].body, s.parts[p.b].body));
     moving_body.assign(s.parts.size(), -1);
     for (size_t i = 0; i < s.parts.size(); ++i) {
       const int b = s.parts[i].body;
@@ -83,6 +117,7 @@ struct Marcher {
     world_centres.resize(s.parts.size());
     for (size_t i = 0; i < s.pairs.size(); ++i) mesh_pair.push_back(eligible(static_cast<int>(i)) ? 1 : 0);
     last_radius.assign(s.pairs.size(), 0.0);
+    ahead_radius.assign(s.pairs.size(), 0.0);
     for (size_t i = 0; i < s.pairs.size(); ++i)
       cert[i].static_pair = (moving_body[s.pairs[i].a] < 0 && moving_body[s.pairs[i].b] < 0) ||
                             (s.parts[s.pairs[i].a].body == 1 && s.parts[s.pairs[i].b].floor);  // body 1 turns about the vertical J1 axis
@@ -108,10 +143,11 @@ struct Marcher {
     double span;  // 2ρ_i + 2ρ_j: the distance of the two groups is ≤ lower bound + span
     double wa, wb;      // world levers (factors())
     double ax, s, w;    // chain levers of the later body's sphere (link pairs)
+    double j3 = 0;      // and its lever about joint 3's axis when that body is 4
     int na = 0, nb = -1;  // the cover nodes
   };
   struct Fac {
-    double Fa = 0, Fb = 0, Qc = 0, QS = 0, QW = 0, cap = kInf;
+    double Fa = 0, Fb = 0, Qc = 0, QS = 0, QW = 0, Q3 = 0, cap = kInf;  // Q3: joint 3's rate, apart from QS, when the later body is 4
     bool chain = false;
   };
   std::vector<Entry> entries, best;
@@ -136,13 +172,18 @@ struct Marcher {
     if (ca > cb) std::swap(ca, cb);
     f.chain = true;
     f.Qc = cb == 4 ? 0.0 : Q[cb];
-    for (int m = ca + 1; m < cb; ++m) (m <= 3 ? f.QS : f.QW) += Q[m];  // Q[4] = 0
+    for (int m = ca + 1; m < cb; ++m) (m == 3 && cb == 4 ? f.Q3 : m <= 3 ? f.QS : f.QW) += Q[m];  // Q[4] = 0
     return f;
+  }
+
+  // The chain levers of node i of `body`, the later of a link pair's two.
+  void later_levers(Entry& e, int body, int i) const {
+    e.ax = mb.axis(body, i), e.s = mb.s(body, i), e.w = mb.w(body, i), e.j3 = mb.j3(body, i);
   }
 
   static double speed(const Entry& e, const Fac& f) {
     double v = std::min(f.cap, times(f.Fa, e.wa) + times(f.Fb, e.wb));
-    if (f.chain) v = std::min(v, times(f.Qc, e.ax) + times(f.QS, e.s) + times(f.QW, e.w));
+    if (f.chain) v = std::min(v, times(f.Qc, e.ax) + times(f.QS, e.s) + times(f.QW, e.w) + times(f.Q3, e.j3));
     return v;
   }
 
@@ -205,11 +246,10 @@ struct Marcher {
   Entry entry(int i, int na, int nb, const PartPoses& poses, double psi, double floor_d) {
     const CheckedPair& p = scene.pairs[i];
     const ScenePart &pa = scene.parts[p.a], &pb = scene.parts[p.b];
-    const MotionBound::Levers& La = mb.sphere[pa.body];
     const Vec3& ca = centres(p.a, poses, psi)[na];
     const double ra = pa.cover[na].sphere.radius;
     const double margin = scene.env.padding_m + slack[i];
-    Entry e{0, 0, La.world[na], 0, 0, 0, 0};
+    Entry e{0, 0, mb.world(pa.body, na), 0, 0, 0, 0};
     e.na = na, e.nb = nb;
     if (nb < 0) {
       double lb = kInf;
@@ -225,12 +265,9 @@ struct Marcher {
     e.D = std::max((ca - cb).norm() - ra - rb - margin, floor_d);
     e.span = 2 * (ra + rb);
     if (pb.body < 0) return e;  // a mesh obstacle
-    const MotionBound::Levers& Lb = mb.sphere[pb.body];
-    e.wb = Lb.world[nb];
+    e.wb = mb.world(pb.body, nb);
     const int cha = pa.body == kToolBody ? 7 : pa.body, chb = pb.body == kToolBody ? 7 : pb.body;
-    const MotionBound::Levers& L = chb >= cha ? Lb : La;
-    const int k = chb >= cha ? nb : na;
-    e.ax = L.axis[k], e.s = L.s[k], e.w = L.w[k];
+    later_levers(e, chb >= cha ? pb.body : pa.body, chb >= cha ? nb : na);
     return e;
   }
 
@@ -285,14 +322,20 @@ struct Marcher {
   // whose balls are D apart bounds every triangle pair below it by
   // (D − margin)/V. Link 3 or 4 against a part that does not move with ψ
   // also has the closed-form windows of turning.hpp (balls; triangles above
-  // the plane of their nearest pair), and takes the wider. The search over
-  // both trees skips a node pair whose bound is at least best/(1 +
-  // kRelative) (best the smallest window found so far) and answers the least
-  // of best and the bounds skipped: a certified radius within a factor 1 +
-  // kRelative of the largest these bounds give, never above H. Triangle
-  // distances are in closed form (triangle_distance.hpp; GJK for cylinder
-  // caps). False when some triangle pair is within margin.
-  static constexpr double kRelative = 1.0;
+  // the plane of their nearest pair), ahead of ψ₀ only, and takes the wider:
+  // its certificate is [ψ₀, ψ₀ + r]. The search over both trees skips a
+  // node pair whose bound is at least best/(1 + kRelative) (best the
+  // smallest window found so far) and answers the least of best and the
+  // bounds skipped: a certified radius within a factor 1 + kRelative of the
+  // largest these bounds give, never above H (4H for turning pairs, whose
+  // windows hold at any width). Triangle distances are in closed form
+  // (triangle_distance.hpp; GJK for cylinder caps). False when some
+  // triangle pair is within margin.
+  // kRelativeTurning: nearing a contact, each step goes at most a share
+  // 1/(1 + kRelative) of the way there, so a turning pair (whose windows are
+  // nearly the exact time to contact) closes in faster with a tighter search;
+  // 0.5 against 1, 0.25, 0.1 on the benchmark (docs/performance.md).
+  static constexpr double kRelative = 1.0, kRelativeTurning = 0.5;
   std::vector<int> mesh_pair;  // per pair: 1 when certified by triangles(), 0 otherwise
 
   bool eligible(int i) const {
@@ -302,6 +345,16 @@ struct Marcher {
     if (pb.body >= 0) return pb.meshes_only;
     if (pb.shapes.size() != 1) return false;
     return pb.shapes[0].kind == CollisionShape::Kind::Mesh ? pb.meshes_only : true;
+  }
+
+  // Link 3 or 4 against a part that does not move with ψ (the turning
+  // windows of turning.hpp), among the mesh pairs of triangles(). Their
+  // certificates hold ahead of ψ₀ only.
+  bool turning_pair(int i) const {
+    if (!mesh_pair[i]) return false;
+    const int a = scene.parts[scene.pairs[i].a].body, b = scene.parts[scene.pairs[i].b].body;
+    auto still = [](int body) { return body < 0 || body == 0 || body == 7 || body == kToolBody; };
+    return ((a == 3 || a == 4) && still(b)) || ((b == 3 || b == 4) && still(a));
   }
 
   struct Search {
@@ -326,25 +379,20 @@ struct Marcher {
     // Everything in a's frame: b's nodes by `rel`, the solid by `at`.
     const Pose rel = compose(inverse(Ta), pb.body >= 0 ? poses.body[pb.body] : Pose{});
     const Pose at = solid && !pb.floor ? compose(inverse(Ta), pb.shapes[0].offset) : Pose{};
-    const MotionBound::Levers& La = mb.sphere[pa.body];
-    const MotionBound::Levers* Lb = pb.body >= 0 ? &mb.sphere[pb.body] : nullptr;
     const int cha = pa.body == kToolBody ? 7 : pa.body, chb = pb.body == kToolBody ? 7 : pb.body;
     auto node_speed = [&](int na, int nb) {
-      Entry e{0, 0, La.world[na], 0, 0, 0, 0};
-      if (Lb && nb >= 0) {
-        e.wb = Lb->world[nb];
-        const MotionBound::Levers& L = chb >= cha ? *Lb : La;
-        const int k = chb >= cha ? nb : na;
-        e.ax = L.axis[k], e.s = L.s[k], e.w = L.w[k];
+      Entry e{0, 0, mb.world(pa.body, na), 0, 0, 0, 0};
+      if (pb.body >= 0 && nb >= 0) {
+        e.wb = mb.world(pb.body, nb);
+        later_levers(e, chb >= cha ? pb.body : pa.body, chb >= cha ? nb : na);
       }
       return speed(e, f);
     };
     auto ratio = [](double d, double v) { return d > 0 ? (v > 0 ? d / v : kInf) : (d == 0 && v == 0 ? kInf : -kInf); };
     // Link 3 or 4 against a part that does not move with ψ: the closed-form
     // windows of Turning as well (world coordinates), the larger one taken.
-    auto still = [](int body) { return body < 0 || body == 0 || body == 7 || body == kToolBody; };
-    const bool turn_a = (pa.body == 3 || pa.body == 4) && still(pb.body), turn_b = (pb.body == 3 || pb.body == 4) && still(pa.body);
-    const Turning turning{forms.shoulder, forms.u_sw};
+    const bool turn_a = turning_pair(i) && (pa.body == 3 || pa.body == 4), turn_b = turning_pair(i) && !turn_a;
+    const Turning turning{forms.shoulder, forms.u_sw, true};  // windows ahead only: the certificate is [ψ₀, ψ₀ + r]
     const Pose Tb = pb.body >= 0 ? poses.body[pb.body] : Pose{};
     auto world_a = [&](const Vec3& x) { return Vec3(Ta.R * x + Ta.p); };
     auto combine = [&](double by_speed, double by_turning) { return std::max(std::min(by_speed, H), by_turning); };
@@ -358,9 +406,10 @@ struct Marcher {
       return turning.above(points, radius, n, solid_support(pb.shapes[0], P, n), margin);
     };
     // The speed windows hold up to H only; the turning ones hold at any width.
+    const double krel = turn_a || turn_b ? kRelativeTurning : kRelative;
     double best = turn_a || turn_b ? std::min(kWholeCircle, 4 * H) : H, skipped = kInf;
     auto skip = [&](double k) {
-      if (k >= best / (1 + kRelative)) {
+      if (k >= best / (1 + krel)) {
         skipped = std::min(skipped, k);
         return true;
       }
@@ -374,7 +423,7 @@ struct Marcher {
       else D = (sa.centre - (rel.R * pb.cover[nb].sphere.centre + rel.p)).norm() - sa.radius - pb.cover[nb].sphere.radius;
       if (!turn_a && !turn_b) return ratio(D - margin, v);
       const double by_speed = std::min(ratio(D - margin, v), H);
-      if (by_speed >= best / (1 + kRelative)) return by_speed;  // skipped without the turning window
+      if (by_speed >= best / (1 + krel)) return by_speed;  // skipped without the turning window
       const Vec3 ca = world_a(sa.centre);
       double w;
       if (nb < 0) {
@@ -566,6 +615,51 @@ struct Marcher {
     return true;
   }
 
+  // A certificate |ψ − ψ_c| ≤ r holds on both sides of ψ_c, but the march
+  // only moves up: centred ahead of ψ, at ψ + kAhead·r' (r' the pair's last
+  // radius), one query covers ψ and reaches up to ψ_c + r instead of ψ + r
+  // when r ≥ kAhead·r'. Otherwise (the radius shrinks: a contact ahead, or
+  // a collision at ψ_c, which says nothing of ψ) ψ itself is queried, its
+  // certificate joined with the one ahead when the two overlap, and the
+  // next query of the pair is centred on ψ.
+  static constexpr double kAhead = 0.5;
+  std::vector<double> ahead_radius;  // per pair: the last radius, 0 while look-ahead is off
+  bool certify(int i, double psi, const PartPoses& poses, Cert& c) {
+    double r = 0, rc = 0, pc = psi;
+    if (turning_pair(i)) {  // a certificate ahead of ψ only
+      if (!query(i, psi, poses, r)) return false;
+      c.lo = psi, c.hi = psi + r;
+      return true;
+    }
+    bool ahead_ok = false;
+    if (ahead_radius[i] > 0) {
+      pc = psi + kAhead * ahead_radius[i];
+      ahead_ok = query(i, pc, part_poses(scene, joints_at(scene.robot, forms, pc, gc).q), rc);
+      if (ahead_ok && rc >= pc - psi) {
+        c.lo = pc - rc, c.hi = pc + rc;
+        ahead_radius[i] = rc;
+        return true;
+      }
+    }
+    if (!query(i, psi, poses, r)) return false;
+    c.lo = psi - r, c.hi = psi + r;
+    if (ahead_ok && c.hi >= pc - rc) c.hi = std::max(c.hi, pc + rc);
+    ahead_radius[i] = ahead_radius[i] > 0 ? 0 : r;
+    return true;
+  }
+
+  // A window of pair i certified in this or a configuration that shares
+  // the pair's motion (PoseShare), holding ψ: into c.
+  bool shared_window(int i, double psi, Cert& c) const {
+    const Interval* v = window_holding(share.windows[i][share_key[i]], psi);
+    if (v) c.lo = v->lo, c.hi = v->hi;
+    return v != nullptr;
+  }
+  bool shared(int i) const { return shared_mask(scene.parts[scene.pairs[i].a].body, scene.parts[scene.pairs[i].b].body) != 7; }
+  void keep_window(int i, const Cert& c) {
+    if (shared(i)) add_window(share.windows[i][share_key[i]], {c.lo, c.hi});
+  }
+
   struct Eval {
     bool free = true;
     double back = -kInf, reach = kInf;
@@ -604,15 +698,20 @@ struct Marcher {
         continue;
       }
       ensure();
-      double r = 0;
       bool ok;
       if (c.static_pair) {
-        ok = pair_distance(scene, scene.pairs[i], poses) - scene.env.padding_m - slack[i] > 0;
+        // Speed 0: triangles() only looks at the node pairs whose balls overlap, down to a triangle pair within margin.
+        double r;
+        ok = mesh_pair[i] ? triangles(i, poses, psi, kWholeCircle, r)
+                          : pair_distance(scene, scene.pairs[i], poses) - scene.env.padding_m - slack[i] > 0;
         ++queries;
         statics[i] = ok ? 0 : 1;
-        r = kWholeCircle;
+        c.lo = psi - kWholeCircle, c.hi = psi + kWholeCircle;
+      } else if (shared_window(i, psi, c)) {
+        ok = true;
       } else {
-        ok = query(i, psi, poses, r);
+        ok = certify(i, psi, poses, c);
+        if (ok) keep_window(i, c);
       }
       if (!ok) {
         c.lo = 1, c.hi = 0;
@@ -621,8 +720,6 @@ struct Marcher {
         hint = i;
         return e;
       }
-      c.lo = psi - r;
-      c.hi = psi + r;
       e.back = std::max(e.back, c.lo);
       if (c.hi < closest_reach) closest_reach = c.hi, e.closest = i;
       e.reach = std::min(e.reach, c.hi);
@@ -654,11 +751,15 @@ struct Marcher {
     const CheckedPair& p = scene.pairs[hint];
     const int body = moving_body[p.a];
     if (body < 0 || scene.parts[p.b].body >= 0) return 0;
+    std::vector<Interval>& known = share.blocked[hint][share_key[hint]];
+    if (const Interval* v = window_holding(known, psi)) return v->hi - psi;
     const double depth = penetration_depth(scene, p, part_poses(scene, joints_at(scene.robot, forms, psi, gc).q));
     if (!(depth > 0)) return 0;
     double h = depth / mb.speed(body, psi, 0);
     for (int it = 0; it < 8 && !(h * mb.speed(body, psi, h) <= depth); ++it) h *= 0.5;
-    return h * mb.speed(body, psi, h) <= depth ? h : 0.0;
+    if (!(h * mb.speed(body, psi, h) <= depth)) return 0;
+    if (shared(hint)) add_window(known, {psi, psi + h});
+    return h;
   }
 
   // From a blocked ψ, the first free ψ found (≤ hi), or NaN.
@@ -762,16 +863,16 @@ struct Marcher {
 
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
                                       const FreeArcOptions& options, size_t* queries, size_t* bound_queries) {
-  std::vector<signed char> statics;
-  return configuration_free_arcs(scene, forms, limits, gc, options, statics, queries, bound_queries);
+  PoseShare share;
+  return configuration_free_arcs(scene, forms, limits, gc, options, share, queries, bound_queries);
 }
 
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
-                                      const FreeArcOptions& options, std::vector<signed char>& statics, size_t* queries,
+                                      const FreeArcOptions& options, PoseShare& share, size_t* queries,
                                       size_t* bound_queries) {
   CollisionArcs out;
   out.limits = limits;
-  Marcher m(scene, forms, gc, options, statics);
+  Marcher m(scene, forms, gc, options, share);
   for (const Interval& iv : limits) m.march(iv.lo, iv.hi, out.free);
   if (queries) *queries += m.queries;
   if (bound_queries) *bound_queries += m.bound_queries;
@@ -808,13 +909,30 @@ CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelF
   return out;
 }
 
+int shared_mask(int body_a, int body_b) {
+  // In the world: bodies 1, 2 move with q1, q2 (bits 1, 2); bodies 3, 4 with
+  // ⁰R₃ and q4, which the shoulder flip keeps (bit 2); bodies 5, 6 with
+  // q5, q6 (bits 2, 4); the base, flange, tool, obstacles and floor not at all.
+  auto world = [](int body) { return body >= 1 && body <= 2 ? 3 : body >= 3 && body <= 4 ? 2 : body >= 5 && body <= 6 ? 6 : 0; };
+  int mask = world(body_a) | world(body_b);
+  if (body_a < 0 || body_b < 0) return mask;
+  // Relative to each other: the joints between them, q1–q3 (bits 1, 2), q4
+  // (bit 2), q5–q7 (bits 2, 4). Invariant under the flips outside either
+  // set, the pair is invariant under those outside both.
+  int ca = body_a == kToolBody ? 7 : body_a, cb = body_b == kToolBody ? 7 : body_b;
+  if (ca > cb) std::swap(ca, cb);
+  int chain = 0;
+  for (int j = ca + 1; j <= cb; ++j) chain |= j <= 3 ? 3 : j == 4 ? 2 : 6;
+  return mask & chain;
+}
+
 FreeArcs free_arcs(const CollisionScene& scene, const SwivelForms& forms, const FeasibleArcs& limits, const FreeArcOptions& options) {
   FreeArcs out;
   out.reach = forms.reach;
   if (forms.reach != Reach::Ok) return out;
-  std::vector<signed char> statics;  // the pairs that do not move, queried once for all 8
+  PoseShare share;  // the pairs that do not move, queried once for all 8, and the windows two configurations share
   for (int gc = 0; gc < 8; ++gc) {
-    out.gc[gc] = configuration_free_arcs(scene, forms, select(limits.gc[gc], options.joints), gc, options, statics, &out.distance_queries,
+    out.gc[gc] = configuration_free_arcs(scene, forms, select(limits.gc[gc], options.joints), gc, options, share, &out.distance_queries,
                                          &out.bound_queries);
     out.union_free = unite(out.union_free, out.gc[gc].free);
   }

@@ -3,18 +3,23 @@
 // the ψ where no checked pair of the scene is within padding.
 //
 // Guarantee: every ψ reported free is collision-free — each free interval is
-// a union of windows |ψ − ψ₀| ≤ r where an exact distance d at ψ₀ and the
-// speed bound V (motion_bound.hpp) give r·V(r) ≤ d − padding − ε. Every
-// boundary is located to `tolerance_rad` (a reported boundary lies at most
-// that far inside the blocked side's true extent).
+// a union of windows, per pair, |ψ − ψ₀| ≤ r where a lower bound d of the
+// distance at ψ₀ and the speed bound V (motion_bound.hpp) give r·V(r) ≤ d −
+// padding − ε, or [ψ₀, ψ₀ + r] where the closed-form motion of links 3 and 4
+// keeps them apart (turning.hpp); a window may come from another
+// configuration that moves the pair alike (PoseShare). Every boundary is
+// located to `tolerance_rad` (a reported boundary lies at most that far
+// inside the blocked side's true extent).
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/redundancy/arcs.hpp"
 #include "meshes/collision/clearance.hpp"
+#include "meshes/collision/motion_bound.hpp"
 
 namespace swivel {
 
@@ -65,12 +70,29 @@ struct FreeArcOptions {
 
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
                                       const FreeArcOptions& options = {}, size_t* queries = nullptr, size_t* bound_queries = nullptr);
-// The same sharing the answers of the pairs that move neither with ψ nor
-// with the configuration (`statics`, empty at first) with other calls for
-// the same pose.
+// What the configurations of one pose can share (free_arcs.cpp), empty at
+// first: the answers of the pairs that move neither with ψ nor with the
+// configuration, and the certified windows of link pairs whose relative
+// pose two configurations share. The shoulder flip (gc bit 1) changes q1–q3
+// only, keeping ⁰R₃, and the wrist flip (bit 4) q5–q7 only (ik.cpp): links 3
+// and 4 move alike in the 4 configurations of one elbow, so do their pairs
+// with the obstacles, the floor, the base and the flange; a link pair with
+// only q1–q4 between its links moves alike in gc and gc ^ 4, one with only
+// q4–q7 between them alike in gc and gc ^ 1 (shared_mask()).
+struct PoseShare {
+  std::array<std::optional<MotionBound>, 2> motion;          // per elbow (gc & 2): the speed bounds
+  std::vector<signed char> statics;                      // per pair: −1 not known, 0 apart, 1 touching
+  std::vector<std::array<std::vector<Interval>, 8>> windows;  // per pair, per gc & mask: certified free, sorted by lo
+  std::vector<std::array<std::vector<Interval>, 8>> blocked;  // the same, certified in collision
+};
+// The same sharing `share` with other calls for the same pose.
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
-                                      const FreeArcOptions& options, std::vector<signed char>& statics, size_t* queries = nullptr,
+                                      const FreeArcOptions& options, PoseShare& share, size_t* queries = nullptr,
                                       size_t* bound_queries = nullptr);
+// The configuration bits (1, 2, 4) the relative pose of parts a and b
+// depends on, by body (0..8, the tool riding on 7; −1 for obstacles and the
+// floor): gc & shared_mask() is the same for configurations that share it.
+int shared_mask(int body_a, int body_b);
 FreeArcs free_arcs(const CollisionScene& scene, const SwivelForms& forms, const FeasibleArcs& limits,
                    const FreeArcOptions& options = {});
 

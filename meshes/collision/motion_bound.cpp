@@ -26,8 +26,7 @@ struct Value {
   double lo_norm, hi_rate;  // lower bound of |p|, upper bound of |p'| on the window
 };
 
-Value window(const MotionBound::Sinusoid& s, double t, double h) {
-  const double sn = std::sin(t), cs = std::cos(t);
+Value window(const MotionBound::Sinusoid& s, double sn, double cs, double h) {
   const Eigen::Vector2d p = s.a * sn + s.b * cs + s.c;
   const Eigen::Vector2d dp = s.a * cs - s.b * sn;
   // A little slack for rounding (the coefficients are O(1)).
@@ -88,41 +87,32 @@ MotionBound motion_bound(const CollisionScene& scene, const SwivelForms& forms, 
   m.u_horizontal = std::hypot(forms.u_sw.x(), forms.u_sw.y());
   m.z6_horizontal = std::hypot(a.frames[6].R(0, 2), a.frames[6].R(1, 2));
   m.shoulder_wrist_m = (forms.wrist - forms.shoulder).norm();
-  for (int k = 0; k < 9; ++k) {
+  m.scene = &scene;
+  for (int k : {3, 4}) {
     const ScenePart& part = scene.parts[k];
-    MotionBound::Levers& L = m.sphere[k];
-    const size_t n = part.cover.size();
-    L.world.assign(n, 0.0);
-    L.axis = part.axis_lever;
-    L.s = part.s_lever;
-    L.w = part.w_lever;
-    L.axis.resize(n, 0.0), L.s.resize(n, 0.0), L.w.resize(n, 0.0);  // body 0: none computed (it never moves)
-    const Pose F = k == kToolBody ? compose(a.frames[7], scene.model.bodies[k].offset) : a.frames[std::min(k, 7)];
+    const Pose& F = a.frames[k];
     const Vec3 S = F.R.transpose() * (forms.shoulder - F.p), u = F.R.transpose() * forms.u_sw;
-    for (size_t i = 0; i < n; ++i) {
-      const CoverSphere& sp = part.cover[i].sphere;
-      if (k == 4) L.s[i] = (sp.centre - S).norm() + sp.radius;  // q4 is fixed for the pose: so is S in frame 4
-      if (k >= 5) L.s[i] = L.w[i] + m.shoulder_wrist_m;
+    const Vec3 z3 = F.R.transpose() * a.frames[3].R.col(2);  // joint 3's axis (through S), fixed in frame 4 for the pose
+    std::vector<double>& world = k == 3 ? m.world3 : m.world4;
+    for (const CoverNode& node : part.cover) {
+      const CoverSphere& sp = node.sphere;
       Vec3 d = sp.centre - S;
       d -= u * u.dot(d);
-      switch (k) {
-        case 1: L.world[i] = L.axis[i]; break;  // about the J1 axis
-        case 2: L.world[i] = L.s[i]; break;     // about S
-        case 3:
-        case 4: L.world[i] = d.norm() + sp.radius; break;  // about the S–W line
-        case 5:
-        case 6: L.world[i] = L.w[i]; break;  // about W
-        default: break;                      // 0, 7, 8 do not move
-      }
+      world.push_back(d.norm() + sp.radius);  // about the S–W line
+      if (k != 4) continue;
+      m.s4.push_back((sp.centre - S).norm() + sp.radius);  // q4 is fixed for the pose: so is S in frame 4
+      Vec3 e = sp.centre - S;
+      e -= z3 * z3.dot(e);
+      m.j3_4.push_back(e.norm() + sp.radius);
     }
   }
   return m;
 }
 
 std::array<double, 8> MotionBound::joint_rates(double psi0, double h) const {
-  const double t = psi0 - psi_offset;
-  const Value v1 = window(p1, t, h), v3 = window(p3, t, h), v5 = window(p5, t, h), v7 = window(p7, t, h);
-  const Value vw2 = window(w2, t, h), vw6 = window(w6, t, h);
+  const double t = psi0 - psi_offset, sn = std::sin(t), cs = std::cos(t);
+  const Value v1 = window(p1, sn, cs, h), v3 = window(p3, sn, cs, h), v5 = window(p5, sn, cs, h), v7 = window(p7, sn, cs, h);
+  const Value vw2 = window(w2, sn, cs, h), vw6 = window(w6, sn, cs, h);
   // |p1| = |p3| = sin|q2|, |p5| = |p7| = sin|q6| (unit rows / columns); the
   // larger of the two lower bounds holds for both.
   const double s2 = std::max(v1.lo_norm, v3.lo_norm), s6 = std::max(v5.lo_norm, v7.lo_norm);

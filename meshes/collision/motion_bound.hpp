@@ -68,15 +68,36 @@ struct MotionBound {
   std::array<double, 9> floor_factors(const std::array<double, 8>& Q) const;
   double u_horizontal = 0, z6_horizontal = 0;  // |u_h|, |(z₆)_h| (joint 7's axis, fixed with the flange)
   double shoulder_wrist_m = 0;                 // |S − W|, fixed for the pose
-  // Per robot part (0..8), per sphere of its cover: the lever arms its
-  // points have — `world`: for factors() as above; `axis`: from the part's
-  // own joint axis; `s`: a bound on the distance from S valid over the
+  // Per robot part k (0..8), per sphere i of its cover: the lever arms its
+  // points have — world(): for factors() as above; axis(): from the part's
+  // own joint axis; s(): a bound on the distance from S valid over the
   // window (bodies 0..4: S is fixed in their frames, body 4's from q4;
-  // bodies 5..8: |x − W| + |S − W|); `w`: from W (bodies 5..8).
-  struct Levers {
-    std::vector<double> world, axis, s, w;
-  };
-  std::array<Levers, 9> sphere;
+  // bodies 5..8: |x − W| + |S − W|); w(): from W (bodies 5..8); j3() (body
+  // 4 only, else 0): from joint 3's axis, which is fixed in frame 4 for the
+  // pose (q4 is), so that a pair whose later body is 4 moves with q3 at
+  // most at |q3'|·j3 — the upper arm's axis runs along link 4's side, where
+  // the distance from S is ~|S − E|. The scene's constants
+  // (ScenePart::axis_lever, s_lever, w_lever) are read in place; only
+  // bodies 3 and 4 have levers of their own per pose (the scene must
+  // outlive the bound).
+  double world(int k, size_t i) const {
+    switch (k) {
+      case 1: return axis(1, i);  // about the J1 axis
+      case 2: return s(2, i);     // about S
+      case 3: return world3[i];   // about the S–W line
+      case 4: return world4[i];
+      case 5:
+      case 6: return w(k, i);  // about W
+      default: return 0.0;     // 0, 7, 8 do not move
+    }
+  }
+  double axis(int k, size_t i) const { return at(scene->parts[k].axis_lever, i); }
+  double s(int k, size_t i) const { return k == 4 ? s4[i] : k >= 5 ? w(k, i) + shoulder_wrist_m : at(scene->parts[k].s_lever, i); }
+  double w(int k, size_t i) const { return at(scene->parts[k].w_lever, i); }
+  double j3(int k, size_t i) const { return k == 4 ? j3_4[i] : 0.0; }
+  const CollisionScene* scene = nullptr;
+  std::vector<double> world3, world4, s4, j3_4;  // per sphere of bodies 3 and 4
+  static double at(const std::vector<double>& v, size_t i) { return i < v.size() ? v[i] : 0.0; }  // body 0: none computed (it never moves)
 };
 
 MotionBound motion_bound(const CollisionScene& scene, const SwivelForms& forms, int gc);

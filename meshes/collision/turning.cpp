@@ -7,12 +7,13 @@
 
 namespace swivel {
 
-double sinusoid_window(double P, double Q, double K) {
+double sinusoid_window(double P, double Q, double K, bool ahead_only) {
   const double M = std::sqrt(P * P + Q * Q);  // std::hypot is ~10x slower here
   if (M <= K) return std::numeric_limits<double>::infinity();
   if (!(P < K)) return 0.0;
   const double theta = std::acos(std::clamp(K / M, -1.0, 1.0)), phi = std::atan2(Q, P);  // φ ∈ (−π, π], |φ| ≥ θ
   const double ahead = phi > 0 ? phi - theta : phi + 2 * kPi - theta;
+  if (ahead_only) return std::max(0.0, ahead);
   const double behind = phi < 0 ? -phi - theta : 2 * kPi - phi - theta;
   return std::max(0.0, std::min(ahead, behind));
 }
@@ -27,7 +28,7 @@ double Turning::balls(const Vec3& c, double rc, const Vec3& y, double ry, double
   const double R = rc + ry + g;
   // |x(δ) − y| > R ⇔ P cos δ + Q sin δ < (|r|² + |w|² − 2 (u·r)(u·w) − R²)/2.
   const double K = 0.5 * (r.squaredNorm() + w.squaredNorm() - 2 * u.dot(r) * u.dot(w) - R * R);
-  return sinusoid_window(rp.dot(wp), u.cross(rp).dot(wp), K);
+  return sinusoid_window(rp.dot(wp), u.cross(rp).dot(wp), K, ahead_only);
 }
 
 double solid_support(const CollisionShape& s, const Pose& T, const Vec3& n) {

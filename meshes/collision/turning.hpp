@@ -22,11 +22,16 @@ namespace swivel {
 // The half-width of the window around δ = 0 where P cos δ + Q sin δ < K,
 // given that it holds at δ = 0: P cos δ + Q sin δ = M cos(δ − φ) fails on
 // |δ − φ| < θ (mod 2π), θ = acos(K/M); +∞ when M ≤ K (it never fails); 0
-// when it fails at δ = 0.
-double sinusoid_window(double P, double Q, double K);
+// when it fails at δ = 0. `ahead_only`: the w with the inequality holding
+// on 0 ≤ δ ≤ w instead (the first failure ahead; behind is not looked at).
+double sinusoid_window(double P, double Q, double K, bool ahead_only = false);
 
 struct Turning {
   Vec3 S, u;  // a point of the line and its unit direction (world)
+  // The windows below hold on |δ| ≤ w, or on 0 ≤ δ ≤ w when ahead_only
+  // (the march moves up: leaving a contact, the window ahead is wide while
+  // the one behind is not).
+  bool ahead_only = false;
   // n·x(δ) = a + P cos δ + Q sin δ for the point x (at δ = 0).
   void along(const Vec3& x, const Vec3& n, double& a, double& P, double& Q) const;
   // The window where the ball (c, rc), turning, and the fixed ball (y, ry)
@@ -40,7 +45,7 @@ struct Turning {
     for (const Vec3& x : xs) {
       double a, P, Q;
       along(x, n, a, P, Q);
-      w = std::min(w, sinusoid_window(-P, -Q, a - radius - h - g));  // n·x(δ) − radius > h + g
+      w = std::min(w, sinusoid_window(-P, -Q, a - radius - h - g, ahead_only));  // n·x(δ) − radius > h + g
     }
     return w;
   }

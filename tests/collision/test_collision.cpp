@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <random>
+#include <tuple>
 
 #include "analysis/core/input_error.hpp"
 #include "analysis/kinematics/kinematics.hpp"
@@ -232,7 +233,8 @@ TEST(MotionBound, BoundsFiniteDifferenceSpeeds) {
 // Links 3 and 4 turn about the S–W line (turning.hpp): their points at
 // ψ₀ + δ, from the IK and FK, are Turning's rotation of those at ψ₀; the
 // closed-form windows of two balls and of a ball above a plane hold at
-// every δ of a dense grid inside them and fail just outside (where finite).
+// every δ of a dense grid inside them and fail just outside (where finite),
+// both ways and ahead only.
 TEST(Turning, LinksThreeAndFourTurnAboutTheShoulderWristLine) {
   const Robot& r = iiwa7();
   std::mt19937_64 rng(16);
@@ -279,11 +281,112 @@ TEST(Turning, LinksThreeAndFourTurnAboutTheShoulderWristLine) {
           EXPECT_FALSE(apart(w + 1e-6) && apart(-w - 1e-6)) << "the window " << w << " could be wider";
         }
       }
+      // Ahead only (the march's windows): they hold on [0, w], fail just after, and are never narrower.
+      Turning ahead = turning;
+      ahead.ahead_only = true;
+      const double ab = ahead.balls(c, rc, y, ry, g), ap = ahead.above(std::array<Vec3, 1>{c}, rc, n, h, g);
+      for (const auto& [w, w_both, apart] : {std::tuple{ab, wb, ball_apart}, std::tuple{ap, wp, plane_apart}}) {
+        EXPECT_GE(w, w_both);
+        const double span = std::min(w, 2 * kPi);
+        for (int i = 0; i <= 400; ++i) EXPECT_TRUE(apart(span * i / 400.0)) << "inside the window ahead " << w;
+        if (w < 2 * kPi) {
+          EXPECT_FALSE(apart(w + 1e-6)) << "the window ahead " << w << " could be wider";
+        }
+      }
     }
   }
   EXPECT_GT(checked, 100);
   EXPECT_GT(windows, 100);
   EXPECT_GT(finite, 30);
+}
+
+// shared_mask() (PoseShare): two configurations that agree on the bits of a
+// pair's mask pose its two parts alike relative to each other (the world
+// for obstacles and the floor, body −1), at every ψ, to 1e-12 — and a bit
+// left out of a mask does change some pair (the masks are no wider than
+// needed on these poses).
+TEST(FreeArcs, ConfigurationsShareTheMotionOfTheirPairs) {
+  const Robot& r = iiwa7();
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> upsi(-kPi, kPi);
+  int checked = 0;
+  std::array<bool, 3> bit_matters{};
+  for (int pose = 0; pose < 10; ++pose) {
+    const SwivelForms forms = swivel_forms(r, flange_pose(r, test::random_q_within(r, rng)));
+    if (forms.reach != Reach::Ok) continue;
+    for (int k = 0; k < 20; ++k) {
+      const double psi = upsi(rng);
+      std::array<ArmFrames, 8> f;
+      bool singular = false;
+      for (int gc = 0; gc < 8; ++gc) {
+        const IkSolution s = joints_at(r, forms, psi, gc);
+        singular |= s.singular;
+        f[gc] = fk(r, s.q);
+      }
+      if (singular) continue;
+      auto pose_of = [&](int gc, int body) { return body < 0 ? Pose{} : f[gc].frames[std::min(body, 7)]; };
+      for (int a = -1; a <= 8; ++a)
+        for (int b = a + 1; b <= 8; ++b) {
+          const int mask = shared_mask(a, b);
+          for (int g = 0; g < 8; ++g)
+            for (int h = g + 1; h < 8; ++h) {
+              const Pose x = compose(inverse(pose_of(g, a)), pose_of(g, b)), y = compose(inverse(pose_of(h, a)), pose_of(h, b));
+              const double diff = (x.R - y.R).norm() + (x.p - y.p).norm();
+              if ((g & mask) == (h & mask)) {
+                EXPECT_LT(diff, 1e-12) << "bodies " << a << ", " << b << " in gc " << g << " and " << h;
+                ++checked;
+              } else if (diff > 1e-6) {
+                for (int bit = 0; bit < 3; ++bit)
+                  if (((g ^ h) & mask) == (1 << bit)) bit_matters[bit] = true;
+              }
+            }
+        }
+    }
+  }
+  EXPECT_GT(checked, 10000);
+  EXPECT_TRUE(bit_matters[0] && bit_matters[1] && bit_matters[2]);
+}
+
+// The speed bounds of the 4 configurations of one elbow are the same
+// (free_arcs.cpp makes them once per elbow): joint rates, body speeds and
+// every sphere's lever arms, to rounding (1e-12 relative; the bounds carry
+// 1e-12 of slack, motion_bound.cpp).
+TEST(FreeArcs, SpeedBoundsDependOnTheElbowOnly) {
+  const Robot& r = iiwa7();
+  const CollisionScene s = make_scene(r, builtin_collision_model(r, 0.02), Environment{});
+  std::mt19937_64 rng(24);
+  std::uniform_real_distribution<double> upsi(-kPi, kPi), uh(0, 0.3);
+  int compared = 0;
+  for (int pose = 0; pose < 10; ++pose) {
+    const SwivelForms forms = swivel_forms(r, flange_pose(r, test::random_q_within(r, rng)));
+    if (forms.reach != Reach::Ok) continue;
+    for (int gc = 0; gc < 8; ++gc) {
+      const MotionBound a = motion_bound(s, forms, gc & 2), b = motion_bound(s, forms, gc);
+      auto same = [&](const auto& x, const auto& y) {
+        ASSERT_EQ(x.size(), y.size());
+        for (size_t i = 0; i < x.size(); ++i) {
+          if (std::isfinite(x[i]) || std::isfinite(y[i])) {
+            EXPECT_NEAR(x[i], y[i], 1e-12 * (1 + std::abs(x[i]))) << "gc " << gc << ", " << i;
+          }
+        }
+      };
+      for (int k = 0; k < 9; ++k) {
+        std::vector<double> la, lb;
+        for (size_t i = 0; i < s.parts[k].cover.size(); ++i) {
+          la.insert(la.end(), {a.world(k, i), a.s(k, i), a.j3(k, i)});
+          lb.insert(lb.end(), {b.world(k, i), b.s(k, i), b.j3(k, i)});
+        }
+        same(la, lb);
+      }
+      for (int t = 0; t < 20; ++t) {
+        const double psi = upsi(rng), h = uh(rng);
+        same(a.joint_rates(psi, h), b.joint_rates(psi, h));
+        same(a.speeds(psi, h), b.speeds(psi, h));
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 500);
 }
 
 // separating_normal(): the plane n·y = solid_support(n) has the solid on
@@ -359,9 +462,10 @@ TEST(SphereCover, ContainsTheGeometry) {
       if (child.children == 0 && child.triangles == 0) {
         EXPECT_LE((child.sphere.centre - ball.centre).norm() + child.sphere.radius, ball.radius + 1e-12) << k;
       }
-      if (child.children == 0)
+      if (child.children == 0) {
         for (int t = child.first_triangle; t < child.first_triangle + child.triangles; ++t)
           for (const Vec3& v : p.cover_triangles[t]) EXPECT_LE((v - ball.centre).norm(), ball.radius + 1e-12) << k;
+      }
       for (int g = child.first_child; g < child.first_child + child.children; ++g) below(n, g);
     };
     for (size_t n = 0; n < p.cover.size(); ++n)
@@ -410,7 +514,8 @@ TEST(SphereCover, ContainsTheGeometry) {
 // The local levers bound the motion of every vertex of the sphere they
 // belong to, against finite differences: in the world (factors()), its
 // vertical part (floor_factors()) and, for link pairs, in the earlier
-// body's frame (the chain: own axis, S, W levers of the later body's sphere).
+// body's frame (the chain: own axis, S, W levers of the later body's
+// sphere; joint 3's axis for body 4).
 TEST(MotionBound, LocalLeversBoundFiniteDifferenceSpeeds) {
   const Robot& r = iiwa7();
   const CollisionScene s = make_scene(r, builtin_collision_model(r, 0.02), Environment{});
@@ -439,15 +544,16 @@ TEST(MotionBound, LocalLeversBoundFiniteDifferenceSpeeds) {
                 const Vec3 x = sh.offset.R * sh.vertices[v] + sh.offset.p;
                 if ((x - sp.centre).norm() > sp.radius) continue;
                 const Vec3 vel = ((pb.body[k].R * x + pb.body[k].p) - (pa.body[k].R * x + pa.body[k].p)) / (2 * h);
-                const double w = mb.sphere[k].world[n];
+                const double w = mb.world(k, n);
                 EXPECT_LE(vel.norm(), F[k] * w * (1 + 1e-6) + 1e-7) << "body " << k << " node " << n;
                 EXPECT_LE(std::abs(vel.z()), G[k] * w * (1 + 1e-6) + 1e-7) << "floor, body " << k << " node " << n;
                 ++checked;
                 for (int ka = 0; ka < std::min(k, 8); ++ka) {  // b = k is the later body
                   const int cb = k == kToolBody ? 7 : k;
                   if (ka >= cb) continue;
-                  double bound = (cb == 4 ? 0.0 : Q[cb]) * mb.sphere[k].axis[n];
-                  for (int m = ka + 1; m < cb; ++m) bound += Q[m] * (m <= 3 ? mb.sphere[k].s[n] : mb.sphere[k].w[n]);
+                  double bound = (cb == 4 ? 0.0 : Q[cb]) * mb.axis(k, n);
+                  for (int m = ka + 1; m < cb; ++m)
+                    bound += Q[m] * (m == 3 && cb == 4 ? mb.j3(k, n) : m <= 3 ? mb.s(k, n) : mb.w(k, n));
                   const Pose A0 = inverse(pa.body[ka]), A1 = inverse(pb.body[ka]);
                   const Vec3 xa = A0.R * (pa.body[k].R * x + pa.body[k].p) + A0.p, xb = A1.R * (pb.body[k].R * x + pb.body[k].p) + A1.p;
                   EXPECT_LE((xb - xa).norm() / (2 * h), bound * (1 + 1e-6) + 1e-7) << ka << "-" << k << " node " << n;
