@@ -13,6 +13,7 @@ add_library(swivel_collision
   sphere_cover.cpp
   turning.cpp
   triangle_distance.cpp
+  pose_share.cpp
   free_arcs.cpp
   study_environment.cpp
 )

@@ -26,7 +26,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 #include "meshes/collision/motion_bound.hpp"
 #include "meshes/collision/triangle_distance.hpp"
@@ -37,29 +36,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kWholeCircle = 2 * kPi;
-
-// The speed bounds of configuration gc: those of its elbow (motion_bound()
-// depends on gc & 2 only: the flips change the joints' signs, not their
-// rates, nor ⁰R₃), made once per pose.
-const MotionBound& motion_of(PoseShare& share, const CollisionScene& scene, const SwivelForms& forms, int gc) {
-  std::optional<MotionBound>& m = share.motion[(gc & 2) ? 1 : 0];
-  if (!m) m = motion_bound(scene, forms, gc);
-  return *m;
-}
-
-// Of windows sorted by lo, one holding ψ (lo ≤ ψ < hi), or null: the
-// latest few starting at or before ψ are looked at.
-const Interval* window_holding(const std::vector<Interval>& w, double psi) {
-  auto it = std::upper_bound(w.begin(), w.end(), psi, [](double x, const Interval& v) { return x < v.lo; });
-  for (int k = 0; k < 4 && it != w.begin(); ++k) {
-    --it;
-    if (psi < it->hi) return &*it;
-  }
-  return nullptr;
-}
-void add_window(std::vector<Interval>& w, const Interval& v) {
-  w.insert(std::upper_bound(w.begin(), w.end(), v.lo, [](double x, const Interval& u) { return x < u.lo; }), v);
-}
 
 struct Marcher {
   const CollisionScene& scene;
@@ -907,23 +883,6 @@ CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelF
     out.collisions.push_back(std::move(a));
   }
   return out;
-}
-
-int shared_mask(int body_a, int body_b) {
-  // In the world: bodies 1, 2 move with q1, q2 (bits 1, 2); bodies 3, 4 with
-  // ⁰R₃ and q4, which the shoulder flip keeps (bit 2); bodies 5, 6 with
-  // q5, q6 (bits 2, 4); the base, flange, tool, obstacles and floor not at all.
-  auto world = [](int body) { return body >= 1 && body <= 2 ? 3 : body >= 3 && body <= 4 ? 2 : body >= 5 && body <= 6 ? 6 : 0; };
-  int mask = world(body_a) | world(body_b);
-  if (body_a < 0 || body_b < 0) return mask;
-  // Relative to each other: the joints between them, q1–q3 (bits 1, 2), q4
-  // (bit 2), q5–q7 (bits 2, 4). Invariant under the flips outside either
-  // set, the pair is invariant under those outside both.
-  int ca = body_a == kToolBody ? 7 : body_a, cb = body_b == kToolBody ? 7 : body_b;
-  if (ca > cb) std::swap(ca, cb);
-  int chain = 0;
-  for (int j = ca + 1; j <= cb; ++j) chain |= j <= 3 ? 3 : j == 4 ? 2 : 6;
-  return mask & chain;
 }
 
 FreeArcs free_arcs(const CollisionScene& scene, const SwivelForms& forms, const FeasibleArcs& limits, const FreeArcOptions& options) {

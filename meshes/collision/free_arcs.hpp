@@ -13,13 +13,12 @@
 #pragma once
 
 #include <array>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/redundancy/arcs.hpp"
 #include "meshes/collision/clearance.hpp"
-#include "meshes/collision/motion_bound.hpp"
+#include "meshes/collision/pose_share.hpp"
 
 namespace swivel {
 
@@ -70,29 +69,10 @@ struct FreeArcOptions {
 
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
                                       const FreeArcOptions& options = {}, size_t* queries = nullptr, size_t* bound_queries = nullptr);
-// What the configurations of one pose can share (free_arcs.cpp), empty at
-// first: the answers of the pairs that move neither with ψ nor with the
-// configuration, and the certified windows of link pairs whose relative
-// pose two configurations share. The shoulder flip (gc bit 1) changes q1–q3
-// only, keeping ⁰R₃, and the wrist flip (bit 4) q5–q7 only (ik.cpp): links 3
-// and 4 move alike in the 4 configurations of one elbow, so do their pairs
-// with the obstacles, the floor, the base and the flange; a link pair with
-// only q1–q4 between its links moves alike in gc and gc ^ 4, one with only
-// q4–q7 between them alike in gc and gc ^ 1 (shared_mask()).
-struct PoseShare {
-  std::array<std::optional<MotionBound>, 2> motion;          // per elbow (gc & 2): the speed bounds
-  std::vector<signed char> statics;                      // per pair: −1 not known, 0 apart, 1 touching
-  std::vector<std::array<std::vector<Interval>, 8>> windows;  // per pair, per gc & mask: certified free, sorted by lo
-  std::vector<std::array<std::vector<Interval>, 8>> blocked;  // the same, certified in collision
-};
 // The same sharing `share` with other calls for the same pose.
 CollisionArcs configuration_free_arcs(const CollisionScene& scene, const SwivelForms& forms, const IntervalSet& limits, int gc,
                                       const FreeArcOptions& options, PoseShare& share, size_t* queries = nullptr,
                                       size_t* bound_queries = nullptr);
-// The configuration bits (1, 2, 4) the relative pose of parts a and b
-// depends on, by body (0..8, the tool riding on 7; −1 for obstacles and the
-// floor): gc & shared_mask() is the same for configurations that share it.
-int shared_mask(int body_a, int body_b);
 FreeArcs free_arcs(const CollisionScene& scene, const SwivelForms& forms, const FeasibleArcs& limits,
                    const FreeArcOptions& options = {});
 
