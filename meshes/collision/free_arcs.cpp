@@ -49,12 +49,13 @@ struct Marcher {
     double lo = 1, hi = 0;  // certified free on [lo, hi]; empty when lo > hi
     bool static_pair = false;
   };
-  // Pairs whose distance does not change with ψ nor with the configuration
-  // (parts fixed with the base or the flange, link 1 against the floor):
-  // −1 not known yet, 0 apart, 1 touching; shared by the 8 configurations.
-  std::vector<signed char>& statics;
+  // What the configurations of the pose share (pose_share.hpp): the answers
+  // of the pairs whose distance changes with neither ψ nor the configuration
+  // (parts fixed with the base or the flange, link 1 against the floor), the
+  // speed bounds, the certified windows.
   PoseShare& share;
   std::vector<int> share_key;  // per pair: gc & shared_mask(), the index into share.windows
+  std::vector<bool> shares;    // per pair: some other configuration moves it alike (shared_mask() != 7)
   std::vector<Cert> cert;
   std::vector<double> slack;  // per pair
   std::vector<bool> exact;    // per pair: pair_distance is exact whatever rel_err (distance_is_exact)
@@ -69,11 +70,15 @@ struct Marcher {
   int hint = -1;  // the pair that collided last: tried first
 
   Marcher(const CollisionScene& s, const SwivelForms& f, int g, const FreeArcOptions& o, PoseShare& sh)
-      : scene(s), forms(f), gc(g), opt(o), mb(motion_of(sh, s, f, g)), statics(sh.statics), share(sh) {
-    statics.resize(s.pairs.size(), -1);
+      : scene(s), forms(f), gc(g), opt(o), mb(motion_of(sh, s, f, g)), share(sh) {
+    share.statics.resize(s.pairs.size(), -1);
     share.windows.resize(s.pairs.size());
     share.blocked.resize(s.pairs.size());
-    for (const CheckedPair& p : s.pairs) share_key.push_back(g & shared_mask(s.parts[p.a].body, s.parts[p.b].body));
+    for (const CheckedPair& p : s.pairs) {
+      const int mask = shared_mask(s.parts[p.a].body, s.parts[p.b].body);
+      share_key.push_back(g & mask);
+      shares.push_back(mask != 7);
+    }
     moving_body.assign(s.parts.size(), -1);
     for (size_t i = 0; i < s.parts.size(); ++i) {
       const int b = s.parts[i].body;
@@ -631,9 +636,8 @@ struct Marcher {
     if (v) c.lo = v->lo, c.hi = v->hi;
     return v != nullptr;
   }
-  bool shared(int i) const { return shared_mask(scene.parts[scene.pairs[i].a].body, scene.parts[scene.pairs[i].b].body) != 7; }
   void keep_window(int i, const Cert& c) {
-    if (shared(i)) add_window(share.windows[i][share_key[i]], {c.lo, c.hi});
+    if (shares[i]) add_window(share.windows[i][share_key[i]], {c.lo, c.hi});
   }
 
   struct Eval {
@@ -659,8 +663,8 @@ struct Marcher {
       const int i = k < 0 ? hint : k;
       if (i < 0 || (k >= 0 && i == hint)) continue;
       Cert& c = cert[i];
-      if (c.static_pair && statics[i] >= 0) {
-        if (statics[i] == 1) {
+      if (c.static_pair && share.statics[i] >= 0) {
+        if (share.statics[i] == 1) {
           e.free = false;
           e.colliding = i;
           return e;
@@ -681,7 +685,7 @@ struct Marcher {
         ok = mesh_pair[i] ? triangles(i, poses, psi, kWholeCircle, r)
                           : pair_distance(scene, scene.pairs[i], poses) - scene.env.padding_m - slack[i] > 0;
         ++queries;
-        statics[i] = ok ? 0 : 1;
+        share.statics[i] = ok ? 0 : 1;
         c.lo = psi - kWholeCircle, c.hi = psi + kWholeCircle;
       } else if (shared_window(i, psi, c)) {
         ok = true;
@@ -734,7 +738,7 @@ struct Marcher {
     double h = depth / mb.speed(body, psi, 0);
     for (int it = 0; it < 8 && !(h * mb.speed(body, psi, h) <= depth); ++it) h *= 0.5;
     if (!(h * mb.speed(body, psi, h) <= depth)) return 0;
-    if (shared(hint)) add_window(known, {psi, psi + h});
+    if (shares[hint]) add_window(known, {psi, psi + h});
     return h;
   }
 
